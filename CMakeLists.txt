@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled because ParaView's FindHDF5 runs a C try_compile.
+project(Landslide VERSION 0.1.0 DESCRIPTION "SPH-DEM landslide simulation" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+include(GNUInstallDirs)
+set(BUILD_SHARED_LIBS ON CACHE BOOL "Shared libraries (a ParaView plugin must be loadable)")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+option(LANDSLIDE_WITH_PARAVIEW "Use ParaView's VTK and build the ParaView plugin when ParaView is installed" ON)
+option(LANDSLIDE_BUILD_TESTS "Build the test suite" ON)
+option(LANDSLIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LANDSLIDE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# VTK: ParaView's own (9.2) when ParaView is installed, so one configure builds the filters for both
+# the solver and the plugin; otherwise Debian's standalone VTK >= 9.1 (no plugin).
+set(LANDSLIDE_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML FiltersCore FiltersGeneral
+    FiltersPoints)
+set(LANDSLIDE_HAVE_PARAVIEW OFF)
+if(LANDSLIDE_WITH_PARAVIEW)
+  find_package(ParaView 5.10 QUIET COMPONENTS RemotingServerManager)
+  if(ParaView_FOUND)
+    set(LANDSLIDE_HAVE_PARAVIEW ON)
+  endif()
+endif()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${LANDSLIDE_VTK_COMPONENTS})
+message(STATUS "Landslide: VTK ${VTK_VERSION}, ParaView plugin: ${LANDSLIDE_HAVE_PARAVIEW}")
+
+add_subdirectory(core)
+add_subdirectory(apps)
+# filters/ (the VTK module) and paraview_plugins/ are added by the filters issue (see their README).
+
+if(LANDSLIDE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,22 @@
+# The `landslide` command line: scene parsing, running, VTU/PVD writing, reports.
+add_library(landslide_app STATIC
+  src/AtomicFile.cpp
+  src/CheckCommand.cpp
+  src/ProgressReporter.cpp
+  src/RunCommand.cpp
+  src/RunRecorder.cpp
+  src/Scene.cpp
+  src/SceneSchema.cpp
+  src/Version.cpp
+  src/VtuWriter.cpp
+)
+target_compile_definitions(landslide_app PRIVATE LANDSLIDE_VERSION="${PROJECT_VERSION}")
+set_target_properties(landslide_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(landslide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(landslide_app PUBLIC Landslide::core yaml-cpp nlohmann_json::nlohmann_json
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_compile_options(landslide_app PRIVATE -Wall -Wextra)
+
+add_executable(landslide src/main.cpp)
+target_link_libraries(landslide PRIVATE landslide_app CLI11::CLI11)
+vtk_module_autoinit(TARGETS landslide MODULES VTK::IOXML)

@@ -1,0 +1,29 @@
+#pragma once
+// The landslide subcommands. Each returns the process exit status:
+// 0 success, 1 the run failed (numerical failure, I/O), 2 bad input (nothing written).
+#include <string>
+#include <vector>
+
+namespace landslide::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRunFailed = 1;
+inline constexpr int kExitBadInput = 2;
+
+struct RunOptions {
+  std::string scene;
+  std::string out;
+  std::vector<std::string> sets;
+  int threads = 0;  // 0: OpenMP default
+  bool force = false;
+  bool quiet = false;
+};
+
+int runCommand(const RunOptions& o);
+int checkCommand(const std::string& scene, const std::vector<std::string>& sets);
+// Prints every scene error on stderr.
+void printSceneErrors(const std::vector<std::string>& messages);
+
+std::string versionString();
+
+}  // namespace landslide::app

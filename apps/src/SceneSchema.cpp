@@ -1,0 +1,162 @@
+#include "SceneSchema.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace landslide::app {
+
+namespace {
+KeySpec number(std::string path, std::string def, std::optional<double> min, std::optional<double> max,
+               std::string unit, std::string doc, bool min_incl = true, bool max_incl = true) {
+  KeySpec k{std::move(path), ValueType::Number, std::move(def), min, max, min_incl, max_incl, {}, std::move(unit),
+            std::move(doc)};
+  return k;
+}
+KeySpec positive(std::string path, std::string def, std::string unit, std::string doc) {
+  return number(std::move(path), std::move(def), 0.0, std::nullopt, std::move(unit), std::move(doc), false);
+}
+KeySpec choice(std::string path, std::string def, std::vector<std::string> choices, std::string doc) {
+  KeySpec k{std::move(path), ValueType::String, std::move(def), {}, {}, true, true, std::move(choices), "",
+            std::move(doc)};
+  return k;
+}
+KeySpec boolean(std::string path, std::string def, std::string doc) {
+  return {std::move(path), ValueType::Boolean, std::move(def), {}, {}, true, true, {}, "", std::move(doc)};
+}
+
+std::vector<KeySpec> buildKeys() {
+  std::vector<KeySpec> k;
+  k.push_back({"name", ValueType::String, "\"\"", {}, {}, true, true, {}, "", "free text naming the scene"});
+  KeySpec dim{"dimension", ValueType::Integer, "2", {}, {}, true, true, {"2", "3"}, "",
+              "2: plane strain; 3: a slice of thickness geometry.width, periodic in z"};
+  k.push_back(dim);
+  k.push_back({"geometry.surface", ValueType::Polyline, "[[0, 10], [15, 10], [35, 0], [50, 0]]", {}, {}, true, true,
+               {}, "m", "ground-surface polyline [[x, y], ...], x strictly increasing, every y above geometry.base"});
+  k.push_back(number("geometry.base", "0", std::nullopt, std::nullopt, "m", "elevation of the fixed (no-slip) base"));
+  k.push_back(positive("geometry.width", "3.0", "m",
+                       "thickness of the periodic slice (dimension 3); at least twice the neighbour search radius"));
+
+  k.push_back(choice("material.model", "drucker_prager", {"drucker_prager", "linear_elastic"},
+                     "constitutive model"));
+  k.push_back(positive("material.density", "2038", "kg/m^3", "density"));
+  k.push_back(positive("material.youngs_modulus", "200.0e6", "Pa", "Young's modulus E"));
+  k.push_back(number("material.poisson_ratio", "0.25", -1.0, 0.5, "", "Poisson's ratio", false, false));
+  k.push_back(number("material.cohesion", "3000", 0.0, std::nullopt, "Pa", "physical cohesion c (stage 2)"));
+  k.push_back(number("material.friction_angle", "20", 0.0, 90.0, "deg", "friction angle phi", true, false));
+  k.push_back(number("material.dilatancy_angle", "~", 0.0, 90.0, "deg",
+                     "dilatancy angle psi; beta from it by eq. 8; default: equal to friction_angle (beta = alpha)",
+                     true, false));
+  k.push_back(number("material.hardening", "0", 0.0, std::nullopt, "Pa", "linear hardening h of k (eq. 15)"));
+
+  k.push_back(positive("sph.spacing", "0.5", "m", "initial particle spacing dx"));
+  k.push_back(number("sph.smoothing_ratio", "1.3", 1.0, 2.0, "", "smoothing length h / dx"));
+  k.push_back(choice("sph.kernel", "wendland_c2", {"wendland_c2", "cubic_spline"}, "smoothing kernel"));
+  k.push_back(number("sph.artificial_viscosity_alpha", "0.1", 0.0, 10.0, "", "Monaghan viscosity, linear term"));
+  k.push_back(number("sph.artificial_viscosity_beta", "0.0", 0.0, 10.0, "", "Monaghan viscosity, quadratic term"));
+  k.push_back(number("sph.artificial_stress", "0.3", 0.0, 1.0, "",
+                     "tensile-instability correction coefficient epsilon; 0 disables it"));
+  k.push_back(number("sph.artificial_stress_exponent", "2.55", 1.0, 10.0, "", "exponent n of f^n"));
+  k.push_back(boolean("sph.gradient_correction", "true",
+                      "Randles-Libersky correction of the velocity gradient near free surfaces"));
+  KeySpec layers{"sph.boundary_layers", ValueType::Integer, "3", 1.0, 10.0, true, true, {}, "",
+                 "layers of boundary particles; must cover the kernel support"};
+  k.push_back(layers);
+  k.push_back(number("sph.neighbour_skin", "0.25", 0.0, 2.0, "", "Verlet skin of the neighbour list, fraction of h"));
+
+  k.push_back(choice("loading.mode", "two_stage", {"two_stage", "gravity", "dynamic"},
+                     "two_stage: damped gravity then physical cohesion; gravity: stage 1 only; "
+                     "dynamic: undamped from rest"));
+  k.push_back(number("loading.gravity", "9.81", 0.0, 100.0, "m/s^2", "gravity, acting along -y"));
+  k.push_back(positive("loading.gravity_cohesion", "1.0e6", "Pa", "large cohesion of stage 1"));
+  k.push_back(number("loading.damping_ratio", "0.02", 0.0, 10.0, "", "zeta of the stage-1 damping (eq. 18)"));
+  k.push_back(positive("loading.equilibrium_speed", "1.0e-4", "m/s",
+                       "stage 1 ends once the mean speed stays below this"));
+  k.push_back(number("loading.equilibrium_window", "0.1", 0.0, std::nullopt, "s", "... for this long"));
+  k.push_back(number("loading.gravity_min_time", "0.2", 0.0, std::nullopt, "s", "shortest stage 1"));
+  k.push_back(positive("loading.gravity_max_time", "3.0", "s", "longest stage 1"));
+
+  k.push_back(positive("time.end", "10.0", "s", "end time (safety limit of the failure stage)"));
+  k.push_back(number("time.cfl", "0.2", 0.0, 1.0, "", "CFL factor: dt = cfl h / (c_p + v_max)", false, true));
+  k.push_back(positive("output.interval", "0.25", "s", "simulated time between VTU snapshots"));
+  k.push_back(positive("output.history_interval", "0.01", "s", "simulated time between history.csv rows"));
+
+  k.push_back(positive("failure.displacement_threshold", "0.001", "",
+                       "failed if mean displacement / slope height exceeds this at the critical point"));
+  k.push_back(positive("failure.acceleration_tolerance", "0.005", "m/s^2",
+                       "critical point: |dV/dt| of the mean speed below this"));
+  k.push_back(number("failure.min_time", "0.5", 0.0, std::nullopt, "s",
+                     "time after the cohesion drop before a decision may be taken"));
+  k.push_back(positive("failure.window", "0.5", "s", "time window over which dV/dt is fitted (least squares)"));
+  k.push_back(number("failure.slope_height", "0", 0.0, std::nullopt, "m",
+                     "height normalising the displacement; 0: highest minus lowest surface point"));
+  k.push_back(boolean("failure.stop_on_decision", "true", "stop the run once failed/stable is decided"));
+  return k;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+const std::vector<KeySpec>& sceneKeys() {
+  static const std::vector<KeySpec> keys = buildKeys();
+  return keys;
+}
+
+const KeySpec* findKey(const std::string& path) {
+  for (const auto& k : sceneKeys())
+    if (k.path == path) return &k;
+  return nullptr;
+}
+
+std::string closestKey(const std::string& path) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  const auto leaf = [](const std::string& p) { return p.substr(p.rfind('.') + 1); };
+  for (const auto& k : sceneKeys()) {
+    // A key in the wrong section ("sph.cohesion") is found through its last part.
+    const std::size_t d = std::min(editDistance(path, k.path), editDistance(leaf(path), leaf(k.path)) + 1);
+    if (d < best_d) {
+      best_d = d;
+      best = k.path;
+    }
+  }
+  return best_d <= std::max<std::size_t>(3, path.size() / 3) ? best : std::string();
+}
+
+std::string describeAllowed(const KeySpec& k) {
+  if (!k.choices.empty()) {
+    std::string s = "one of: ";
+    for (std::size_t i = 0; i < k.choices.size(); ++i) s += (i ? ", " : "") + k.choices[i];
+    return s;
+  }
+  switch (k.type) {
+    case ValueType::Boolean: return "true or false";
+    case ValueType::String: return "a string";
+    case ValueType::Polyline: return "a list of at least two [x, y] points with strictly increasing x";
+    default: break;
+  }
+  std::string what = k.type == ValueType::Integer ? "an integer" : "a finite number";
+  if (k.min && k.max)
+    return what + " in " + (k.min_inclusive ? "[" : "(") + formatNumber(*k.min) + ", " + formatNumber(*k.max) +
+           (k.max_inclusive ? "]" : ")");
+  if (k.min) return what + (k.min_inclusive ? " >= " : " > ") + formatNumber(*k.min);
+  if (k.max) return what + (k.max_inclusive ? " <= " : " < ") + formatNumber(*k.max);
+  return what;
+}
+
+}  // namespace landslide::app

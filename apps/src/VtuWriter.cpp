@@ -1,0 +1,123 @@
+#include "VtuWriter.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "AtomicFile.hpp"
+
+namespace landslide::app {
+
+namespace {
+vtkNew<vtkDoubleArray> makeArray(const char* name, int components, vtkIdType n) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+}  // namespace
+
+void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std::filesystem::path& path) {
+  const std::size_t begin = which == ParticleSelection::Soil ? 0 : p.soilCount();
+  const std::size_t end = which == ParticleSelection::Soil ? p.soilCount() : p.size();
+  const vtkIdType n = static_cast<vtkIdType>(end - begin);
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  auto velocity = makeArray("velocity", 3, n);
+  auto displacement = makeArray("displacement", 3, n);
+  auto stress = makeArray("stress", 6, n);  // VTK symmetric-tensor order: XX YY ZZ XY YZ XZ
+  auto pressure = makeArray("pressure", 1, n);
+  auto density = makeArray("density", 1, n);
+  auto mass = makeArray("mass", 1, n);
+  auto plastic = makeArray("plastic_strain", 1, n);
+  auto plastic_rate = makeArray("plastic_strain_rate", 1, n);
+  auto von_mises = makeArray("von_mises_plastic_strain", 1, n);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("id");
+  ids->SetNumberOfTuples(n);
+  vtkNew<vtkUnsignedCharArray> kinds;
+  kinds->SetName("kind");  // 0 soil, 1 fixed wall, 2 roller wall
+  kinds->SetNumberOfTuples(n);
+
+  for (vtkIdType i = 0; i < n; ++i) {
+    const std::size_t a = begin + static_cast<std::size_t>(i);
+    const Vec3& x = p.position[a];
+    points->SetPoint(i, x.x(), x.y(), x.z());
+    const Vec3 u = x - p.initial_position[a];
+    velocity->SetTuple3(i, p.velocity[a].x(), p.velocity[a].y(), p.velocity[a].z());
+    displacement->SetTuple3(i, u.x(), u.y(), u.z());
+    const Mat3& s = p.stress[a];
+    const double st[6] = {s(0, 0), s(1, 1), s(2, 2), s(0, 1), s(1, 2), s(0, 2)};
+    stress->SetTuple(i, st);
+    pressure->SetValue(i, -s.trace() / 3.0);
+    density->SetValue(i, p.density[a]);
+    mass->SetValue(i, p.mass[a]);
+    plastic->SetValue(i, p.plastic_strain[a]);
+    plastic_rate->SetValue(i, p.plastic_strain_rate[a]);
+    von_mises->SetValue(i, p.von_mises_plastic_strain[a]);
+    ids->SetValue(i, p.id[a]);
+    kinds->SetValue(i, static_cast<unsigned char>(p.kind[a]));
+  }
+
+  vtkNew<vtkCellArray> cells;
+  for (vtkIdType i = 0; i < n; ++i) cells->InsertNextCell(1, &i);
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(points);
+  grid->SetCells(VTK_VERTEX, cells);
+  auto* pd = grid->GetPointData();
+  pd->AddArray(velocity);
+  pd->AddArray(displacement);
+  pd->AddArray(stress);
+  pd->AddArray(pressure);
+  pd->AddArray(density);
+  pd->AddArray(mass);
+  pd->AddArray(plastic);
+  pd->AddArray(plastic_rate);
+  pd->AddArray(von_mises);
+  pd->AddArray(ids);
+  pd->AddArray(kinds);
+  pd->SetActiveVectors("velocity");
+  pd->SetActiveScalars("pressure");
+
+  const auto tmp = temporarySibling(path);
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(tmp.string().c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + path.string());
+  }
+  commitFile(tmp, path);
+}
+
+void PvdCollection::add(double time, const std::string& relative_file) {
+  entries_.emplace_back(time, relative_file);
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\"?>\n"
+    << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+  x << std::setprecision(10);
+  for (const auto& [t, f] : entries_)
+    x << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
+  x << "  </Collection>\n</VTKFile>\n";
+  writeFileAtomically(path_, x.str());
+}
+
+}  // namespace landslide::app

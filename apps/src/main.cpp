@@ -1,0 +1,44 @@
+// The `landslide` command line.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "Commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace landslide::app;
+  CLI::App app{"Landslide: SPH slope stability and DEM run-out of landslides"};
+  app.set_version_flag("--version", versionString());
+  app.require_subcommand(1);
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run a scene and write VTU/PVD, history.csv and summary.json");
+  run_cmd->add_option("scene", run.scene, "Scene file (YAML)")->required();
+  run_cmd->add_option("--out", run.out, "Output directory (refused if it exists, unless --force)")->required();
+  run_cmd->add_option("--set", run.sets, "Override a scene key: KEY=VALUE, e.g. material.cohesion=3000")
+      ->take_all()
+      ->allow_extra_args(false);
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)");
+  run_cmd->add_flag("--force", run.force, "Overwrite the results of an earlier run in --out");
+  run_cmd->add_flag("--quiet", run.quiet, "No progress output");
+
+  std::string check_scene;
+  std::vector<std::string> check_sets;
+  auto* check_cmd = app.add_subcommand("check", "Validate a scene and print it fully resolved (YAML)");
+  check_cmd->add_option("scene", check_scene, "Scene file (YAML)")->required();
+  check_cmd->add_option("--set", check_sets, "Override a scene key: KEY=VALUE")->take_all()->allow_extra_args(false);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    if (*run_cmd) return runCommand(run);
+    if (*check_cmd) return checkCommand(check_scene, check_sets);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kExitRunFailed;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,26 @@
+#pragma once
+// Spatial dimension and the periodic transverse direction of a 3D slice.
+#include <cmath>
+
+#include "landslide/Types.hpp"
+
+namespace landslide {
+
+struct Domain {
+  int dimension = 2;     // 2: plane strain in x-y; 3: slice of width `width` in z
+  bool periodic_z = false;
+  double width = 0.0;    // period in z when periodic_z
+
+  // x_a - x_b under the minimum-image convention in z.
+  Vec3 separation(const Vec3& xa, const Vec3& xb) const {
+    Vec3 r = xa - xb;
+    if (periodic_z) r.z() -= width * std::round(r.z() / width);
+    return r;
+  }
+  // Maps a position back into [0, width) in z.
+  void wrap(Vec3& x) const {
+    if (periodic_z) x.z() -= width * std::floor(x.z() / width);
+  }
+};
+
+}  // namespace landslide

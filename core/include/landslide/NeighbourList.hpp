@@ -1,0 +1,41 @@
+#pragma once
+// Cell-linked-list neighbour search with a Verlet skin, stored as compressed rows.
+// Rebuilt only once some particle has moved more than half the skin since the last build,
+// so quasi-static stages do not pay for a rebuild every step.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "landslide/Domain.hpp"
+#include "landslide/Types.hpp"
+
+namespace landslide {
+
+class NeighbourList {
+ public:
+  NeighbourList(const Domain& domain, double cutoff, double skin);
+
+  // Rebuilds if needed; returns true when it rebuilt.
+  bool update(const std::vector<Vec3>& positions);
+  void build(const std::vector<Vec3>& positions);
+
+  // Candidates within cutoff + skin of particle a (excluding a itself).
+  std::span<const int> of(std::size_t a) const {
+    return {indices_.data() + offsets_[a], indices_.data() + offsets_[a + 1]};
+  }
+  std::size_t rebuildCount() const { return rebuilds_; }
+  double cutoff() const { return cutoff_; }
+
+ private:
+  bool needsRebuild(const std::vector<Vec3>& positions) const;
+
+  Domain domain_;
+  double cutoff_;
+  double skin_;
+  std::vector<std::size_t> offsets_;
+  std::vector<int> indices_;
+  std::vector<Vec3> built_positions_;
+  std::size_t rebuilds_ = 0;
+};
+
+}  // namespace landslide

@@ -1,0 +1,41 @@
+#pragma once
+// SPH smoothing kernel interface. Kernels are selected by name (makeKernel), like LAMMPS styles.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "landslide/Types.hpp"
+
+namespace landslide {
+
+class SmoothingKernel {
+ public:
+  SmoothingKernel(int dimension, double smoothing_length);
+  virtual ~SmoothingKernel() = default;
+
+  int dimension() const { return dimension_; }
+  double smoothingLength() const { return h_; }
+  // Radius beyond which W vanishes.
+  double supportRadius() const { return supportFactor() * h_; }
+
+  virtual std::string name() const = 0;
+  virtual double supportFactor() const = 0;
+  virtual double value(double r) const = 0;       // W(r)
+  virtual double derivative(double r) const = 0;  // dW/dr
+
+  // Gradient with respect to x_a of W(|x_a - x_b|), given r_ab = x_a - x_b and r = |r_ab|.
+  Vec3 gradient(const Vec3& r_ab, double r) const {
+    return r > 1e-12 * h_ ? Vec3(derivative(r) / r * r_ab) : Vec3::Zero();
+  }
+
+ protected:
+  int dimension_;
+  double h_;
+};
+
+// Creates a kernel by style name; throws std::invalid_argument naming the allowed styles.
+std::unique_ptr<SmoothingKernel> makeKernel(const std::string& name, int dimension, double smoothing_length);
+// Style names makeKernel accepts.
+std::vector<std::string> kernelStyles();
+
+}  // namespace landslide

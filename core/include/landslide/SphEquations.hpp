@@ -1,0 +1,39 @@
+#pragma once
+// The SPH right-hand sides for soil particles: continuity (eq. 1), velocity gradient and
+// momentum (eq. 2) with Monaghan artificial viscosity and the artificial-stress tensile correction.
+#include "landslide/Domain.hpp"
+#include "landslide/NeighbourList.hpp"
+#include "landslide/ParticleSet.hpp"
+#include "landslide/SmoothingKernel.hpp"
+
+namespace landslide {
+
+struct SphSettings {
+  double viscosity_alpha = 0.1;        // Monaghan (1992) linear term
+  double viscosity_beta = 0.0;         // quadratic term
+  double artificial_stress = 0.3;      // epsilon of Gray, Monaghan & Swift (2001); 0 disables
+  double artificial_stress_exponent = 2.55;  // n in f^n, f = W(r)/W(dx)
+  bool gradient_correction = true;     // Randles & Libersky (1996) correction of the velocity gradient
+};
+
+class SphEquations {
+ public:
+  SphEquations(const SmoothingKernel& kernel, const Domain& domain, const SphSettings& settings,
+               double spacing, double sound_speed);
+
+  // R_a from the tensile principal stresses of every particle (soil and boundary).
+  void computeArtificialStress(ParticleSet& p) const;
+  // Internal-force part of the acceleration of soil particles (eq. 2).
+  void computeForces(ParticleSet& p, const NeighbourList& neighbours) const;
+  // density_rate (eq. 1) and velocity_gradient of soil particles, from the current velocities.
+  void computeStrainRates(ParticleSet& p, const NeighbourList& neighbours) const;
+
+ private:
+  const SmoothingKernel& kernel_;
+  Domain domain_;
+  SphSettings settings_;
+  double sound_speed_;
+  double w_spacing_;  // W(dx), the normaliser of the artificial-stress factor
+};
+
+}  // namespace landslide

@@ -1,0 +1,155 @@
+#pragma once
+// The SPH slope solver: owns the particles and runs the two-stage loading of the paper.
+// The time loop is SphSolver::step(), a short sequence of named steps.
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "landslide/ConstitutiveModel.hpp"
+#include "landslide/Domain.hpp"
+#include "landslide/FailureDetector.hpp"
+#include "landslide/NeighbourList.hpp"
+#include "landslide/ParticleSet.hpp"
+#include "landslide/SlopeGeometry.hpp"
+#include "landslide/SmoothingKernel.hpp"
+#include "landslide/SphEquations.hpp"
+#include "landslide/WallBoundary.hpp"
+
+namespace landslide {
+
+// How the load is applied.
+enum class LoadingMode {
+  TwoStage,  // damped gravity with a large cohesion to equilibrium, then physical cohesion undamped
+  Gravity,   // the damped gravity stage only (geostatic state)
+  Dynamic,   // one undamped stage from rest with the physical cohesion
+};
+enum class Stage { Gravity, Failure, Dynamic };
+std::string toString(Stage s);
+
+struct LoadingSettings {
+  LoadingMode mode = LoadingMode::TwoStage;
+  double gravity = 9.81;              // m/s^2, along -y
+  double gravity_cohesion = 1.0e6;    // Pa, stage-1 cohesion
+  double damping_ratio = 0.02;        // zeta of eq. 18
+  double equilibrium_speed = 1.0e-4;  // m/s: stage 1 ends once the mean speed stays below this ...
+  double equilibrium_window = 0.1;    // ... for this long (s)
+  double gravity_min_time = 0.2;      // s
+  double gravity_max_time = 3.0;      // s, stage 1 ends here even if not at equilibrium
+};
+
+struct TimeSettings {
+  double end = 10.0;               // s
+  double cfl = 0.2;                // dt = cfl h / (c_p + v_max)
+  double output_interval = 0.25;   // s between snapshots
+  double history_interval = 0.01;  // s between history samples
+};
+
+struct SolverSettings {
+  Domain domain;
+  SlopeGeometry geometry;
+  Discretisation discretisation;
+  double smoothing_ratio = 1.3;  // h / spacing
+  std::string kernel = "wendland_c2";
+  SphSettings sph;
+  std::string constitutive_model = "drucker_prager";
+  MaterialParameters material;
+  LoadingSettings loading;
+  TimeSettings time;
+  FailureSettings failure;
+  bool stop_on_decision = true;  // stop the run once the failure detector has decided
+  double neighbour_skin = 0.25;  // Verlet skin, fraction of h
+};
+
+// One row of history.csv.
+struct HistoryRecord {
+  double time = 0.0;
+  Stage stage = Stage::Gravity;
+  double mean_displacement = 0.0;        // m, mass-weighted, from the initial positions
+  double stage_displacement = 0.0;       // m, mass-weighted, from the start of the failure stage
+  double normalised_displacement = 0.0;  // stage_displacement / slope height
+  double mean_speed = 0.0;               // m/s, mass-weighted
+  double max_speed = 0.0;
+  double mean_acceleration = 0.0;        // dV/dt of the failure detector (m/s^2)
+  double kinetic_energy = 0.0;           // J (per metre of width in plane strain)
+  double max_plastic_strain = 0.0;
+  double dt = 0.0;
+};
+
+struct ProgressInfo {
+  Stage stage;
+  double time, end_time, steps_per_second, eta_seconds;
+  std::size_t step;
+};
+
+class SolverObserver {
+ public:
+  virtual ~SolverObserver() = default;
+  virtual void snapshot(const class SphSolver&) {}
+  virtual void history(const HistoryRecord&) {}
+  virtual void stageStarted(const class SphSolver&, Stage) {}
+  virtual void progress(const ProgressInfo&) {}
+};
+
+// Thrown when a particle field turns NaN/Inf or leaves the domain; says what, where and when.
+class NumericalFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class SphSolver {
+ public:
+  explicit SphSolver(const SolverSettings& settings);
+
+  // Runs to the end time, the failure decision, or (Gravity mode) equilibrium.
+  void run(SolverObserver& observer);
+  // One time step (eqs. 1-6, 14-17).
+  void step();
+
+  const ParticleSet& particles() const { return particles_; }
+  ParticleSet& particles() { return particles_; }
+  const SolverSettings& settings() const { return settings_; }
+  const Domain& domain() const { return domain_; }
+  double time() const { return time_; }
+  std::size_t stepCount() const { return steps_; }
+  Stage stage() const { return stage_; }
+  double timeStep() const;
+  double smoothingLength() const { return kernel_->smoothingLength(); }
+  double dampingCoefficient() const;  // eta of eq. 18 in the current stage (0 if undamped)
+  const FailureDetector& failureDetector() const { return detector_; }
+  std::optional<double> equilibriumTime() const { return equilibrium_time_; }
+  double wallSeconds() const { return wall_seconds_; }
+  HistoryRecord measure() const;
+
+ private:
+  void beginStage(Stage s, SolverObserver& observer);
+  void applyBodyForces();
+  void kick(double dt);
+  void drift(double dt);
+  void updateStress(double dt);
+  void checkFinite() const;
+  bool stageFinished(const HistoryRecord& r);
+
+  SolverSettings settings_;
+  Domain domain_;
+  ParticleSet particles_;
+  std::unique_ptr<SmoothingKernel> kernel_;
+  std::unique_ptr<ConstitutiveModel> model_;
+  std::unique_ptr<SphEquations> equations_;
+  std::unique_ptr<WallBoundary> walls_;
+  std::unique_ptr<NeighbourList> neighbours_;
+  FailureDetector detector_;
+  std::vector<Vec3> stage_reference_;
+  Stage stage_ = Stage::Gravity;
+  double time_ = 0.0;
+  double stage_start_ = 0.0;
+  double quiet_since_ = -1.0;
+  std::optional<double> equilibrium_time_;
+  std::size_t steps_ = 0;
+  double wall_seconds_ = 0.0;
+  bool finished_ = false;
+};
+
+}  // namespace landslide

@@ -1,0 +1,29 @@
+#pragma once
+// Fixed boundary ("dummy") particles: each step their stress and velocity are extrapolated from
+// the soil around them (Adami, Hu & Adams 2012), so the wall neither sucks nor repels.
+// Fixed walls mirror the velocity (no slip); roller walls mirror only its normal part (free slip).
+#include "landslide/Domain.hpp"
+#include "landslide/NeighbourList.hpp"
+#include "landslide/ParticleSet.hpp"
+#include "landslide/SmoothingKernel.hpp"
+
+namespace landslide {
+
+class WallBoundary {
+ public:
+  WallBoundary(const SmoothingKernel& kernel, const Domain& domain) : kernel_(kernel), domain_(domain) {}
+  // Wall stress from the soil stress plus the weight of soil between (Adami et al. 2012, eq. 27).
+  void extrapolateStress(ParticleSet& p, const NeighbourList& neighbours, const Vec3& gravity) const;
+  // Wall velocity mirrored from the soil velocity (whole for no slip, normal part for rollers).
+  void extrapolateVelocity(ParticleSet& p, const NeighbourList& neighbours) const;
+
+ private:
+  // Kernel-weighted sums over the soil neighbours of every wall particle.
+  template <class Accumulate, class Finish>
+  void forEachWall(ParticleSet& p, const NeighbourList& neighbours, Accumulate&& acc, Finish&& finish) const;
+
+  const SmoothingKernel& kernel_;
+  Domain domain_;
+};
+
+}  // namespace landslide

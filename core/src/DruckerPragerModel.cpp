@@ -1,0 +1,58 @@
+#include "landslide/DruckerPragerModel.hpp"
+
+#include <cmath>
+
+namespace landslide {
+
+namespace {
+struct Split {
+  Mat3 S;      // deviatoric stress
+  double P;    // pressure, positive in compression (eq. 5)
+  double tau;  // sqrt(S:S / 2)
+};
+Split split(const Mat3& stress) {
+  const double P = -stress.trace() / 3.0;
+  const Mat3 S = stress + P * Mat3::Identity();
+  return {S, P, std::sqrt(0.5 * (S.array() * S.array()).sum())};
+}
+}  // namespace
+
+DruckerPragerModel::DruckerPragerModel(const MaterialParameters& m)
+    : ConstitutiveModel(m), dp_(planeStrainDruckerPrager(m)), G_(m.shearModulus()), K_(m.bulkModulus()) {}
+
+void DruckerPragerModel::setCohesion(double cohesion) {
+  ConstitutiveModel::setCohesion(cohesion);
+  dp_ = planeStrainDruckerPrager(material_);
+}
+
+double DruckerPragerModel::yieldFunction(const Mat3& stress, double plastic_strain) const {
+  const Split s = split(stress);
+  return s.tau - dp_.alpha * s.P - (dp_.k + material_.hardening * plastic_strain);
+}
+
+PlasticIncrement DruckerPragerModel::returnMap(Mat3& stress, double plastic_strain) const {
+  const Split e = split(stress);  // trial (elastic predictor) state
+  const double k = dp_.k + material_.hardening * plastic_strain;
+  const double f = e.tau - dp_.alpha * e.P - k;  // eq. 7
+  if (f <= 0.0) return {};
+  const double dl = f / (G_ + dp_.alpha * dp_.beta * K_ + material_.hardening);  // eq. 15
+  const double scale = e.tau > 0.0 ? 1.0 - dl * G_ / e.tau : 0.0;
+  if (scale > 0.0) {  // smooth part of the cone (eq. 14)
+    const double P = e.P + K_ * dp_.beta * dl;
+    stress = scale * e.S - P * Mat3::Identity();
+    return {dl, dl / std::sqrt(3.0)};
+  }
+  // Apex (eq. 16): deviatoric stress released, pressure returned to the apex tau = 0 = alpha P + k
+  // by a volumetric correction only. With alpha = 0 the cone is a cylinder and has no apex.
+  const double P = dp_.alpha > 0.0 ? -k / dp_.alpha : e.P;
+  stress = -P * Mat3::Identity();
+  const double shear = e.tau / G_;
+  return {shear, shear / std::sqrt(3.0)};
+}
+
+PlasticIncrement DruckerPragerModel::update(Mat3& stress, const Mat3& L, double dt, double plastic_strain) const {
+  stress = jaumannElasticPredictor(stress, L, dt, G_, K_);
+  return returnMap(stress, plastic_strain);
+}
+
+}  // namespace landslide

@@ -1,0 +1,105 @@
+#include "landslide/SlopeGeometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace landslide {
+
+double SlopeGeometry::surfaceHeight(double x) const {
+  if (x <= surface.front().first) return surface.front().second;
+  for (std::size_t i = 1; i < surface.size(); ++i) {
+    const auto [x1, y1] = surface[i];
+    if (x <= x1) {
+      const auto [x0, y0] = surface[i - 1];
+      return y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+    }
+  }
+  return surface.back().second;
+}
+
+double SlopeGeometry::slopeHeight() const {
+  auto [lo, hi] = std::minmax_element(surface.begin(), surface.end(),
+                                      [](const auto& a, const auto& b) { return a.second < b.second; });
+  return hi->second - lo->second;
+}
+
+double SlopeGeometry::area() const {
+  double a = 0.0;
+  for (std::size_t i = 1; i < surface.size(); ++i) {
+    const auto [x0, y0] = surface[i - 1];
+    const auto [x1, y1] = surface[i];
+    a += (x1 - x0) * (0.5 * (y0 + y1) - base);
+  }
+  return a;
+}
+
+namespace {
+template <class Emit>
+void forEachSite(const SlopeGeometry& g, const Discretisation& d, int dimension, int nz, Emit&& emit) {
+  const double dx = d.spacing;
+  const int nl = d.boundary_layers;
+  const double x0 = g.xMin(), x1 = g.xMax();
+  const int nx = static_cast<int>(std::floor((x1 - x0) / dx + 1e-9));
+  double ymax = g.base;
+  for (const auto& pt : g.surface) ymax = std::max(ymax, pt.second);
+  const int ny = static_cast<int>(std::ceil((ymax - g.base) / dx)) + 1;
+  for (int k = 0; k < nz; ++k) {
+    const double z = dimension == 3 ? (k + 0.5) * dx : 0.0;
+    for (int i = 0; i < nx; ++i) {
+      const double x = x0 + (i + 0.5) * dx;
+      const double top = g.surfaceHeight(x);
+      for (int j = 0; j < ny; ++j) {
+        const double y = g.base + (j + 0.5) * dx;
+        if (y < top) emit(ParticleKind::Soil, Vec3(x, y, z), Vec3::Zero());
+      }
+    }
+  }
+  // Walls, after all soil. Base layers extend under the end walls to close the corners.
+  const double right = x0 + nx * dx;  // the lattice's right edge
+  for (int k = 0; k < nz; ++k) {
+    const double z = dimension == 3 ? (k + 0.5) * dx : 0.0;
+    for (int j = 1; j <= nl; ++j)
+      for (int i = -nl; i < nx + nl; ++i)
+        emit(ParticleKind::FixedWall, Vec3(x0 + (i + 0.5) * dx, g.base - (j - 0.5) * dx, z), Vec3::Zero());
+    const double top_left = g.surfaceHeight(x0) + 2.0 * dx;
+    const double top_right = g.surfaceHeight(x1) + 2.0 * dx;
+    for (int i = 1; i <= nl; ++i) {
+      for (int j = 0; g.base + (j + 0.5) * dx < top_left; ++j)
+        emit(ParticleKind::RollerWall, Vec3(x0 - (i - 0.5) * dx, g.base + (j + 0.5) * dx, z), Vec3(-1, 0, 0));
+      for (int j = 0; g.base + (j + 0.5) * dx < top_right; ++j)
+        emit(ParticleKind::RollerWall, Vec3(right + (i - 0.5) * dx, g.base + (j + 0.5) * dx, z), Vec3(1, 0, 0));
+    }
+  }
+}
+
+int sliceLayers(const SlopeGeometry& g, const Discretisation& d, int dimension) {
+  return dimension == 3 ? std::max(1, static_cast<int>(std::lround(g.width / d.spacing))) : 1;
+}
+}  // namespace
+
+void discretise(const SlopeGeometry& g, const Discretisation& d, Domain& domain, ParticleSet& particles) {
+  if (particles.size() != 0) throw std::logic_error("discretise: particle set not empty");
+  const int dim = domain.dimension;
+  const int nz = sliceLayers(g, d, dim);
+  const double dx = d.spacing;
+  const double volume = dim == 3 ? dx * dx * dx : dx * dx;  // per metre of width in 2D
+  forEachSite(g, d, dim, nz, [&](ParticleKind k, const Vec3& x, const Vec3& n) {
+    particles.add(k, x, d.density * volume, d.density, n);
+  });
+  if (dim == 3) {
+    domain.periodic_z = true;
+    domain.width = nz * dx;
+  }
+}
+
+std::pair<std::size_t, std::size_t> estimateParticleCounts(const SlopeGeometry& g, const Discretisation& d,
+                                                            int dimension) {
+  std::size_t soil = 0, wall = 0;
+  forEachSite(g, d, dimension, sliceLayers(g, d, dimension), [&](ParticleKind k, const Vec3&, const Vec3&) {
+    (k == ParticleKind::Soil ? soil : wall)++;
+  });
+  return {soil, wall};
+}
+
+}  // namespace landslide

@@ -1,0 +1,237 @@
+#include "landslide/SphSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "landslide/ParallelFor.hpp"
+
+namespace landslide {
+
+std::string toString(Stage s) {
+  switch (s) {
+    case Stage::Gravity: return "gravity";
+    case Stage::Failure: return "failure";
+    case Stage::Dynamic: return "dynamic";
+  }
+  return "unknown";
+}
+
+SphSolver::SphSolver(const SolverSettings& settings)
+    : settings_(settings), domain_(settings.domain), detector_(settings.failure) {
+  Discretisation d = settings_.discretisation;
+  d.density = settings_.material.density;
+  discretise(settings_.geometry, d, domain_, particles_);
+  const double h = settings_.smoothing_ratio * d.spacing;
+  kernel_ = makeKernel(settings_.kernel, domain_.dimension, h);
+  model_ = makeConstitutiveModel(settings_.constitutive_model, settings_.material);
+  equations_ = std::make_unique<SphEquations>(*kernel_, domain_, settings_.sph, d.spacing,
+                                              settings_.material.pWaveSpeed());
+  walls_ = std::make_unique<WallBoundary>(*kernel_, domain_);
+  neighbours_ = std::make_unique<NeighbourList>(domain_, kernel_->supportRadius(), settings_.neighbour_skin * h);
+  stage_reference_ = particles_.position;
+}
+
+double SphSolver::timeStep() const {
+  double vmax2 = 0.0, amax2 = 0.0;
+  for (std::size_t a = 0; a < particles_.soilCount(); ++a) {
+    vmax2 = std::max(vmax2, particles_.velocity[a].squaredNorm());
+    amax2 = std::max(amax2, particles_.acceleration[a].squaredNorm());
+  }
+  const double h = kernel_->smoothingLength();
+  double dt = settings_.time.cfl * h / (settings_.material.pWaveSpeed() + std::sqrt(vmax2));
+  if (amax2 > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / std::sqrt(amax2)));
+  return dt;
+}
+
+double SphSolver::dampingCoefficient() const {
+  if (stage_ != Stage::Gravity) return 0.0;
+  const auto& m = settings_.material;
+  const double l = kernel_->smoothingLength();
+  return settings_.loading.damping_ratio * std::sqrt(m.youngs_modulus / (m.density * l * l));  // eq. 18
+}
+
+// --- the time step --------------------------------------------------------------------------
+// Staggered (symplectic) order: forces from the stress at t, a kick of the velocities, then the
+// strain rate from the new velocities drives the stress. Forward Euler on both (v, sigma) at once
+// would amplify elastic waves.
+void SphSolver::step() {
+  neighbours_->update(particles_.position);
+  walls_->extrapolateStress(particles_, *neighbours_, Vec3(0.0, -settings_.loading.gravity, 0.0));
+  equations_->computeArtificialStress(particles_);
+  equations_->computeForces(particles_, *neighbours_);
+  applyBodyForces();
+  const double dt = timeStep();
+  kick(dt);
+  walls_->extrapolateVelocity(particles_, *neighbours_);
+  equations_->computeStrainRates(particles_, *neighbours_);
+  drift(dt);
+  updateStress(dt);
+  time_ += dt;
+  ++steps_;
+}
+
+void SphSolver::applyBodyForces() {
+  const Vec3 g(0.0, -settings_.loading.gravity, 0.0);
+  const double eta = dampingCoefficient();
+  parallelFor(0, particles_.soilCount(), [&](std::size_t a) {
+    particles_.acceleration[a] += g - eta * particles_.velocity[a];  // eq. 2 + damping eq. 17
+  });
+}
+
+void SphSolver::kick(double dt) {
+  parallelFor(0, particles_.soilCount(),
+              [&](std::size_t a) { particles_.velocity[a] += dt * particles_.acceleration[a]; });
+}
+
+void SphSolver::drift(double dt) {
+  parallelFor(0, particles_.soilCount(), [&](std::size_t a) {
+    particles_.position[a] += dt * particles_.velocity[a];
+    domain_.wrap(particles_.position[a]);
+    particles_.density[a] += dt * particles_.density_rate[a];
+  });
+}
+
+void SphSolver::updateStress(double dt) {
+  parallelFor(0, particles_.soilCount(), [&](std::size_t a) {
+    const PlasticIncrement inc =
+        model_->update(particles_.stress[a], particles_.velocity_gradient[a], dt, particles_.plastic_strain[a]);
+    particles_.plastic_strain[a] += inc.shear;
+    particles_.von_mises_plastic_strain[a] += inc.von_mises;
+    particles_.plastic_strain_rate[a] = inc.shear / dt;
+  });
+}
+
+void SphSolver::checkFinite() const {
+  for (std::size_t a = 0; a < particles_.soilCount(); ++a) {
+    const bool ok = particles_.position[a].allFinite() && particles_.velocity[a].allFinite() &&
+                    particles_.stress[a].allFinite() && std::isfinite(particles_.density[a]) &&
+                    particles_.density[a] > 0.0;
+    if (!ok) {
+      std::ostringstream msg;
+      msg << "non-finite or non-positive state at particle " << particles_.id[a] << " (position "
+          << particles_.position[a].transpose() << ") at step " << steps_ << ", t = " << time_ << " s";
+      throw NumericalFailure(msg.str());
+    }
+  }
+}
+
+// --- stages and measurements ----------------------------------------------------------------
+HistoryRecord SphSolver::measure() const {
+  HistoryRecord r;
+  r.time = time_;
+  r.stage = stage_;
+  r.dt = timeStep();
+  double mass = 0.0;
+  for (std::size_t a = 0; a < particles_.soilCount(); ++a) {
+    const double m = particles_.mass[a];
+    const double v = particles_.velocity[a].norm();
+    mass += m;
+    r.mean_displacement += m * domain_.separation(particles_.position[a], particles_.initial_position[a]).norm();
+    r.stage_displacement += m * domain_.separation(particles_.position[a], stage_reference_[a]).norm();
+    r.mean_speed += m * v;
+    r.max_speed = std::max(r.max_speed, v);
+    r.kinetic_energy += 0.5 * m * v * v;
+    r.max_plastic_strain = std::max(r.max_plastic_strain, particles_.plastic_strain[a]);
+  }
+  if (mass > 0.0) {
+    r.mean_displacement /= mass;
+    r.stage_displacement /= mass;
+    r.mean_speed /= mass;
+  }
+  r.normalised_displacement = detector_.normalisedDisplacement(r.stage_displacement);
+  r.mean_acceleration = detector_.meanAcceleration();
+  return r;
+}
+
+void SphSolver::beginStage(Stage s, SolverObserver& observer) {
+  stage_ = s;
+  stage_start_ = time_;
+  quiet_since_ = -1.0;
+  const auto& m = settings_.material;
+  model_->setCohesion(s == Stage::Gravity ? settings_.loading.gravity_cohesion : m.cohesion);
+  if (s != Stage::Gravity) {
+    stage_reference_ = particles_.position;
+    // Plastic strain of the (nearly elastic) gravity stage is not part of the failure analysis.
+    std::fill(particles_.plastic_strain.begin(), particles_.plastic_strain.end(), 0.0);
+    std::fill(particles_.von_mises_plastic_strain.begin(), particles_.von_mises_plastic_strain.end(), 0.0);
+    detector_.start(time_);
+  }
+  observer.stageStarted(*this, s);
+}
+
+bool SphSolver::stageFinished(const HistoryRecord& r) {
+  const auto& L = settings_.loading;
+  if (stage_ == Stage::Gravity) {
+    const double elapsed = time_ - stage_start_;
+    if (r.mean_speed < L.equilibrium_speed) {
+      if (quiet_since_ < 0.0) quiet_since_ = time_;
+    } else {
+      quiet_since_ = -1.0;
+    }
+    const bool quiet = quiet_since_ >= 0.0 && time_ - quiet_since_ >= L.equilibrium_window;
+    if (elapsed >= L.gravity_min_time && quiet) {
+      equilibrium_time_ = time_;
+      return true;
+    }
+    return elapsed >= L.gravity_max_time;
+  }
+  if (stage_ == Stage::Failure) {
+    detector_.sample(time_, r.mean_speed, r.stage_displacement);
+    return settings_.stop_on_decision && detector_.decision().decided;
+  }
+  return false;
+}
+
+void SphSolver::run(SolverObserver& observer) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& T = settings_.time;
+  beginStage(settings_.loading.mode == LoadingMode::Dynamic ? Stage::Dynamic : Stage::Gravity, observer);
+  observer.snapshot(*this);
+  observer.history(measure());
+  double next_history = time_ + T.history_interval;
+  double next_output = time_ + T.output_interval;
+  auto last_progress = t0;
+  std::size_t last_progress_step = 0;
+  finished_ = false;
+
+  while (!finished_ && time_ < T.end) {
+    step();
+    if (time_ + 1e-12 >= next_history || time_ >= T.end) {
+      checkFinite();
+      next_history += T.history_interval;
+      HistoryRecord r = measure();
+      const bool done = stageFinished(r);
+      r.mean_acceleration = detector_.meanAcceleration();
+      observer.history(r);
+      if (done) {
+        if (stage_ == Stage::Gravity && settings_.loading.mode == LoadingMode::TwoStage) {
+          observer.snapshot(*this);
+          beginStage(Stage::Failure, observer);
+        } else {
+          finished_ = true;
+        }
+      }
+    }
+    if (time_ + 1e-12 >= next_output && !finished_) {
+      next_output += T.output_interval;
+      observer.snapshot(*this);
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_progress > std::chrono::milliseconds(500)) {
+      const double secs = std::chrono::duration<double>(now - last_progress).count();
+      const double sps = (steps_ - last_progress_step) / secs;
+      const double dt = timeStep();
+      observer.progress({stage_, time_, T.end, sps, (T.end - time_) / dt / std::max(sps, 1e-9), steps_});
+      last_progress = now;
+      last_progress_step = steps_;
+    }
+  }
+  if (stage_ == Stage::Failure && !detector_.decision().decided)
+    detector_.decideNow(time_, measure().stage_displacement);
+  checkFinite();
+  observer.snapshot(*this);
+  wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace landslide
