@@ -1,3 +1,5 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(unit)
+add_subdirectory(validation)
+add_subdirectory(cli)

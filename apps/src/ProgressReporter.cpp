@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -9,13 +10,23 @@ namespace landslide::app {
 
 ProgressReporter::ProgressReporter(bool quiet)
     : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1), last_(std::chrono::steady_clock::now()),
-      interval_s_(tty_ ? 0.5 : 5.0) {}
+      interval_s_(tty_ ? 0.5 : 3.0) {}
 
 void ProgressReporter::report(const ProgressInfo& info) {
   if (quiet_) return;
+  last_info_ = info;
+  have_unprinted_ = true;
   const auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - last_).count() < interval_s_) return;
+  // The first line comes after a second, so short runs show one too.
+  const double wait = printed_any_ ? interval_s_ : std::min(interval_s_, 1.0);
+  if (std::chrono::duration<double>(now - last_).count() < wait) return;
   last_ = now;
+  print(info);
+}
+
+void ProgressReporter::print(const ProgressInfo& info) {
+  have_unprinted_ = false;
+  printed_any_ = true;
   const long eta = std::isfinite(info.eta_seconds) ? std::lround(info.eta_seconds) : -1;
   char line[200];
   std::snprintf(line, sizeof line, "[%s] t = %.3f / %.3f s | step %zu | %.0f steps/s | ETA %02ld:%02ld:%02ld",
@@ -38,6 +49,7 @@ void ProgressReporter::message(const std::string& text) {
 }
 
 void ProgressReporter::finish() {
+  if (!quiet_ && !printed_any_ && have_unprinted_) print(last_info_);
   if (!quiet_ && dirty_) std::fprintf(stderr, "\n");
   dirty_ = false;
 }

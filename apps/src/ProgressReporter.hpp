@@ -21,6 +21,10 @@ class ProgressReporter {
   bool dirty_ = false;
   std::chrono::steady_clock::time_point last_;
   double interval_s_;
+  ProgressInfo last_info_{};
+  bool have_unprinted_ = false;
+  bool printed_any_ = false;
+  void print(const ProgressInfo& info);
 };
 
 }  // namespace landslide::app

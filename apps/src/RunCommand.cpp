@@ -88,7 +88,10 @@ int runCommand(const RunOptions& o) {
   if (fs::exists(dir)) clearPreviousRun(dir);
   fs::create_directories(dir);
   writeFileAtomically(dir / "scene.yaml", scene->toYaml());
-  RunRecorder recorder(dir, progress);
+  const VtuEncoding encoding = std::get<std::string>(scene->value("output.vtu_encoding")) == "appended_raw"
+                                   ? VtuEncoding::AppendedRaw
+                                   : VtuEncoding::InlineBase64;
+  RunRecorder recorder(dir, progress, encoding);
 
   std::string status = "completed";
   std::string error;

@@ -7,8 +7,8 @@
 
 namespace landslide::app {
 
-RunRecorder::RunRecorder(std::filesystem::path out_dir, ProgressReporter& progress)
-    : dir_(std::move(out_dir)), progress_(progress), pvd_(dir_ / "sph.pvd") {
+RunRecorder::RunRecorder(std::filesystem::path out_dir, ProgressReporter& progress, VtuEncoding encoding)
+    : dir_(std::move(out_dir)), progress_(progress), pvd_(dir_ / "sph.pvd"), encoding_(encoding) {
   std::filesystem::create_directories(dir_ / "sph");
 }
 
@@ -16,12 +16,12 @@ void RunRecorder::snapshot(const SphSolver& solver) {
   if (solver.stepCount() == last_step_) return;
   last_step_ = solver.stepCount();
   if (!boundary_written_) {
-    writeParticlesVtu(solver.particles(), ParticleSelection::Boundary, dir_ / "boundary.vtu");
+    writeParticlesVtu(solver.particles(), ParticleSelection::Boundary, dir_ / "boundary.vtu", encoding_);
     boundary_written_ = true;
   }
   char name[64];
   std::snprintf(name, sizeof name, "sph_%06zu.vtu", snapshots_);
-  writeParticlesVtu(solver.particles(), ParticleSelection::Soil, dir_ / "sph" / name);
+  writeParticlesVtu(solver.particles(), ParticleSelection::Soil, dir_ / "sph" / name, encoding_);
   pvd_.add(solver.time(), std::string("sph/") + name);
   ++snapshots_;
   writeHistory();

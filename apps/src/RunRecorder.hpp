@@ -13,7 +13,7 @@ namespace landslide::app {
 
 class RunRecorder final : public SolverObserver {
  public:
-  RunRecorder(std::filesystem::path out_dir, ProgressReporter& progress);
+  RunRecorder(std::filesystem::path out_dir, ProgressReporter& progress, VtuEncoding encoding);
 
   void snapshot(const SphSolver& solver) override;
   void history(const HistoryRecord& r) override;
@@ -34,6 +34,7 @@ class RunRecorder final : public SolverObserver {
   std::size_t snapshots_ = 0;
   std::size_t last_step_ = static_cast<std::size_t>(-1);
   bool boundary_written_ = false;
+  VtuEncoding encoding_;
 };
 
 }  // namespace landslide::app

@@ -78,6 +78,8 @@ std::vector<KeySpec> buildKeys() {
   k.push_back(positive("time.end", "10.0", "s", "end time (safety limit of the failure stage)"));
   k.push_back(number("time.cfl", "0.2", 0.0, 1.0, "", "CFL factor: dt = cfl h / (c_p + v_max)", false, true));
   k.push_back(positive("output.interval", "0.25", "s", "simulated time between VTU snapshots"));
+  k.push_back(choice("output.vtu_encoding", "inline_base64", {"inline_base64", "appended_raw"},
+                     "array storage in the VTU files; appended_raw is unreadable by Debian 12's ParaView 5.11"));
   k.push_back(positive("output.history_interval", "0.01", "s", "simulated time between history.csv rows"));
 
   k.push_back(positive("failure.displacement_threshold", "0.001", "",

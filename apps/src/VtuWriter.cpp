@@ -29,7 +29,8 @@ vtkNew<vtkDoubleArray> makeArray(const char* name, int components, vtkIdType n) 
 }
 }  // namespace
 
-void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std::filesystem::path& path) {
+void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std::filesystem::path& path,
+                       VtuEncoding encoding) {
   const std::size_t begin = which == ParticleSelection::Soil ? 0 : p.soilCount();
   const std::size_t end = which == ParticleSelection::Soil ? p.soilCount() : p.size();
   const vtkIdType n = static_cast<vtkIdType>(end - begin);
@@ -97,8 +98,12 @@ void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std:
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(tmp.string().c_str());
   writer->SetInputData(grid);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
+  if (encoding == VtuEncoding::AppendedRaw) {
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+  } else {
+    writer->SetDataModeToBinary();
+  }
   writer->SetCompressorTypeToZLib();
   if (writer->Write() != 1) {
     std::error_code ec;

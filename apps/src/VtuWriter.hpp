@@ -12,8 +12,15 @@ namespace landslide::app {
 
 enum class ParticleSelection { Soil, Boundary };
 
+// How the (zlib-compressed) arrays are stored. Appended raw binary is smallest, but the VTK 9.2 reader
+// of Debian 12's ParaView 5.11 cannot read appended data at all (raw or base64) since its expat
+// (2.5.0-1+deb12u5) carries "reparse deferral": VTK issue 19258, "not well-formed (invalid token)".
+// Inline base64 is plain XML and reads everywhere.
+enum class VtuEncoding { InlineBase64, AppendedRaw };
+
 // Writes the selected particles of `p` with all their fields to `path` (atomically).
-void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std::filesystem::path& path);
+void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std::filesystem::path& path,
+                       VtuEncoding encoding = VtuEncoding::InlineBase64);
 
 class PvdCollection {
  public:

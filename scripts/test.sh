@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Quick start, step 2: the whole test suite (GoogleTest units, physics validation, CLI, ...) under ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh
+ctest --test-dir build --output-on-failure --parallel "$(nproc)" "$@"
