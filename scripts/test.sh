@@ -4,4 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-ctest --test-dir build --output-on-failure --parallel "$(nproc)" "$@"
+# Serial on purpose: the solver's OpenMP loops already use every core, and two tests sharing cores
+# with a static schedule run many times slower.
+ctest --test-dir build --output-on-failure "$@"

@@ -16,8 +16,11 @@ struct Case {
 
 class KernelTest : public ::testing::TestWithParam<Case> {};
 
-// Sums over a lattice of spacing dx around a particle displaced by `offset` from a lattice site,
-// so the check is not a symmetric special case.
+// Sums over a lattice of spacing dx around a particle displaced from a lattice site, so the check is
+// not a symmetric special case. The lattice is fine (h = 4 dx) so that the sums approximate the
+// continuous integrals: int W dV = 1 and int (x' - x) (x) grad W dV = I. At the solver's h = 1.3 dx
+// the lattice sums are off by about 2%, which is why the solver corrects its velocity gradient.
+constexpr double kRatio = 4.0;
 template <class F>
 void forLattice(int dim, double dx, double reach, F&& f) {
   const int n = static_cast<int>(std::ceil(reach / dx)) + 1;
@@ -29,19 +32,19 @@ void forLattice(int dim, double dx, double reach, F&& f) {
 TEST_P(KernelTest, IntegratesToOne) {
   const auto [name, dim] = GetParam();
   const double dx = 0.1;
-  auto W = makeKernel(name, dim, 1.3 * dx);
+  auto W = makeKernel(name, dim, kRatio * dx);
   const double V = std::pow(dx, dim);
   const Vec3 xa(0.013, -0.021, dim == 3 ? 0.007 : 0.0);
   double sum = 0.0;
   forLattice(dim, dx, W->supportRadius(), [&](const Vec3& xb) { sum += V * W->value((xa - xb).norm()); });
-  EXPECT_NEAR(sum, 1.0, 0.01) << name << " " << dim << "D";
+  EXPECT_NEAR(sum, 1.0, 1e-3) << name << " " << dim << "D";
 }
 
 TEST_P(KernelTest, GradientOfLinearFieldIsExact) {
   // sum V_b (x_b - x_a) (x) grad_a W_ab = I on a full lattice (first-order consistency).
   const auto [name, dim] = GetParam();
   const double dx = 0.1;
-  auto W = makeKernel(name, dim, 1.3 * dx);
+  auto W = makeKernel(name, dim, kRatio * dx);
   const double V = std::pow(dx, dim);
   const Vec3 xa(0.013, -0.021, dim == 3 ? 0.007 : 0.0);
   Mat3 B = Mat3::Zero();
@@ -50,7 +53,7 @@ TEST_P(KernelTest, GradientOfLinearFieldIsExact) {
     B += V * (xb - xa) * W->gradient(r, r.norm()).transpose();
   });
   for (int i = 0; i < dim; ++i)
-    for (int j = 0; j < dim; ++j) EXPECT_NEAR(B(i, j), i == j ? 1.0 : 0.0, 0.01) << name << " " << i << j;
+    for (int j = 0; j < dim; ++j) EXPECT_NEAR(B(i, j), i == j ? 1.0 : 0.0, 1e-3) << name << " " << i << j;
 }
 
 TEST_P(KernelTest, DerivativeMatchesFiniteDifference) {
