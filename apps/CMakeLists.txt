@@ -2,6 +2,7 @@
 add_library(landslide_app STATIC
   src/AtomicFile.cpp
   src/CheckCommand.cpp
+  src/LemCommand.cpp
   src/ProgressReporter.cpp
   src/RunCommand.cpp
   src/RunRecorder.cpp

@@ -4,6 +4,7 @@ add_library(landslide_core
   src/CubicSplineKernel.cpp
   src/DruckerPragerModel.cpp
   src/FailureDetector.cpp
+  src/LimitEquilibrium.cpp
   src/LinearElasticModel.cpp
   src/NeighbourList.cpp
   src/ParticleSet.cpp

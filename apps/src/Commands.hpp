@@ -19,7 +19,15 @@ struct RunOptions {
   bool quiet = false;
 };
 
+struct LemOptions {
+  std::string scene;
+  std::vector<std::string> sets;
+  bool critical_cohesion = false;
+  bool json = false;
+};
+
 int runCommand(const RunOptions& o);
+int lemCommand(const LemOptions& o);
 int checkCommand(const std::string& scene, const std::vector<std::string>& sets);
 // Prints every scene error on stderr.
 void printSceneErrors(const std::vector<std::string>& messages);

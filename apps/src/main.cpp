@@ -27,6 +27,13 @@ int main(int argc, char** argv) {
   check_cmd->add_option("scene", check_scene, "Scene file (YAML)")->required();
   check_cmd->add_option("--set", check_sets, "Override a scene key: KEY=VALUE")->take_all()->allow_extra_args(false);
 
+  LemOptions lem;
+  auto* lem_cmd = app.add_subcommand("lem", "Limit-equilibrium cross-check: Bishop's simplified method, circle search");
+  lem_cmd->add_option("scene", lem.scene, "Scene file (YAML)")->required();
+  lem_cmd->add_option("--set", lem.sets, "Override a scene key: KEY=VALUE")->take_all()->allow_extra_args(false);
+  lem_cmd->add_flag("--critical-cohesion", lem.critical_cohesion, "Also find the cohesion at which F = 1");
+  lem_cmd->add_flag("--json", lem.json, "Print one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,6 +43,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return runCommand(run);
     if (*check_cmd) return checkCommand(check_scene, check_sets);
+    if (*lem_cmd) return lemCommand(lem);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitRunFailed;

@@ -2,6 +2,7 @@
 add_executable(cli_tests
   BadInputTest.cpp
   DefaultSceneTest.cpp
+  LemCommandTest.cpp
   SceneDocsTest.cpp
 )
 target_compile_definitions(cli_tests PRIVATE
