@@ -7,6 +7,7 @@ add_library(landslide_app STATIC
   src/RunCommand.cpp
   src/RunRecorder.cpp
   src/Scene.cpp
+  src/SceneRunner.cpp
   src/SceneSchema.cpp
   src/Version.cpp
   src/VtuWriter.cpp
@@ -14,7 +15,7 @@ add_library(landslide_app STATIC
 target_compile_definitions(landslide_app PRIVATE LANDSLIDE_VERSION="${PROJECT_VERSION}")
 set_target_properties(landslide_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(landslide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(landslide_app PUBLIC Landslide::core yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(landslide_app PUBLIC Landslide::core Landslide::io yaml-cpp nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_options(landslide_app PRIVATE -Wall -Wextra)
 

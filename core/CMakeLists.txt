@@ -19,3 +19,20 @@ add_library(Landslide::core ALIAS landslide_core)
 target_include_directories(landslide_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(landslide_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(landslide_core PRIVATE -Wall -Wextra)
+
+# HDF5 checkpoint I/O, apart from the physics. Linked against the HDF5 that the VTK in use links
+# (OpenMPI's with ParaView's VTK), so one process never holds two HDF5 libraries.
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(HDF5_IS_PARALLEL)
+  find_package(MPI REQUIRED COMPONENTS C)  # parallel HDF5's headers include mpi.h
+endif()
+add_library(landslide_io io/src/Checkpoint.cpp)
+add_library(Landslide::io ALIAS landslide_io)
+target_include_directories(landslide_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
+target_include_directories(landslide_io SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(landslide_io PRIVATE ${HDF5_DEFINITIONS})
+target_link_libraries(landslide_io PUBLIC Landslide::core PRIVATE ${HDF5_C_LIBRARIES})
+if(HDF5_IS_PARALLEL)
+  target_link_libraries(landslide_io PRIVATE MPI::MPI_C)
+endif()
+target_compile_options(landslide_io PRIVATE -Wall -Wextra)

@@ -11,7 +11,8 @@ inline constexpr int kExitRunFailed = 1;
 inline constexpr int kExitBadInput = 2;
 
 struct RunOptions {
-  std::string scene;
+  std::string scene;    // or empty with `restart`
+  std::string restart;  // checkpoint to continue from
   std::string out;
   std::vector<std::string> sets;
   int threads = 0;  // 0: OpenMP default

@@ -4,11 +4,15 @@
 #include <sstream>
 
 #include "AtomicFile.hpp"
+#include "Commands.hpp"
+#include "landslide/io/Checkpoint.hpp"
 
 namespace landslide::app {
 
-RunRecorder::RunRecorder(std::filesystem::path out_dir, ProgressReporter& progress, VtuEncoding encoding)
-    : dir_(std::move(out_dir)), progress_(progress), pvd_(dir_ / "sph.pvd"), encoding_(encoding) {
+RunRecorder::RunRecorder(std::filesystem::path out_dir, ProgressReporter& progress, VtuEncoding encoding,
+                         std::string scene_yaml)
+    : dir_(std::move(out_dir)), progress_(progress), pvd_(dir_ / "sph.pvd"), encoding_(encoding),
+      scene_yaml_(std::move(scene_yaml)) {
   std::filesystem::create_directories(dir_ / "sph");
 }
 
@@ -25,6 +29,20 @@ void RunRecorder::snapshot(const SphSolver& solver) {
   pvd_.add(solver.time(), std::string("sph/") + name);
   ++snapshots_;
   writeHistory();
+  // The checkpoint follows the snapshots, so a crash leaves the last good state beside the last VTU.
+  writeCheckpoint(solver, dir_ / "checkpoint.h5");
+}
+
+void RunRecorder::writeCheckpoint(const SphSolver& solver, const std::filesystem::path& path) const {
+  io::Checkpoint c;
+  c.state = solver.state();
+  c.scene_yaml = scene_yaml_;
+  c.software_version = versionString();
+  io::writeCheckpoint(path, c);
+}
+
+void RunRecorder::stageCompleted(const SphSolver& solver, Stage s) {
+  if (s == Stage::Gravity) writeCheckpoint(solver, dir_ / "checkpoint_gravity.h5");
 }
 
 void RunRecorder::history(const HistoryRecord& r) { records_.push_back(r); }

@@ -13,11 +13,14 @@ namespace landslide::app {
 
 class RunRecorder final : public SolverObserver {
  public:
-  RunRecorder(std::filesystem::path out_dir, ProgressReporter& progress, VtuEncoding encoding);
+  RunRecorder(std::filesystem::path out_dir, ProgressReporter& progress, VtuEncoding encoding,
+              std::string scene_yaml);
 
   void snapshot(const SphSolver& solver) override;
   void history(const HistoryRecord& r) override;
   void stageStarted(const SphSolver& solver, Stage s) override;
+  // The gravity stage's end state goes to DIR/checkpoint_gravity.h5, the start of every failure analysis.
+  void stageCompleted(const SphSolver& solver, Stage s) override;
   void progress(const ProgressInfo& info) override { progress_.report(info); }
 
   void writeHistory() const;
@@ -35,6 +38,8 @@ class RunRecorder final : public SolverObserver {
   std::size_t last_step_ = static_cast<std::size_t>(-1);
   bool boundary_written_ = false;
   VtuEncoding encoding_;
+  std::string scene_yaml_;
+  void writeCheckpoint(const SphSolver& solver, const std::filesystem::path& path) const;
 };
 
 }  // namespace landslide::app

@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run a scene and write VTU/PVD, history.csv and summary.json");
-  run_cmd->add_option("scene", run.scene, "Scene file (YAML)")->required();
+  run_cmd->add_option("scene", run.scene, "Scene file (YAML); omit with --restart");
+  run_cmd->add_option("--restart", run.restart, "Continue from a checkpoint (DIR/checkpoint.h5) of an earlier run");
   run_cmd->add_option("--out", run.out, "Output directory (refused if it exists, unless --force)")->required();
   run_cmd->add_option("--set", run.sets, "Override a scene key: KEY=VALUE, e.g. material.cohesion=3000")
       ->take_all()

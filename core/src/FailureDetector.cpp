@@ -32,6 +32,20 @@ bool FailureDetector::sample(double time, double mean_speed, double mean_displac
   return true;
 }
 
+void FailureDetector::samples(std::vector<double>& times, std::vector<double>& speeds) const {
+  times.clear();
+  speeds.clear();
+  for (const Sample& s : samples_) times.push_back(s.t), speeds.push_back(s.v);
+}
+
+void FailureDetector::restore(double start, const std::vector<double>& times, const std::vector<double>& speeds) {
+  start_ = start;
+  decision_ = {};
+  acceleration_ = 0.0;
+  samples_.clear();
+  for (std::size_t i = 0; i < times.size() && i < speeds.size(); ++i) samples_.push_back({times[i], speeds[i]});
+}
+
 void FailureDetector::decideNow(double time, double mean_displacement) {
   decision_.decided = true;
   decision_.time = time;

@@ -183,38 +183,48 @@ bool SphSolver::stageFinished(const HistoryRecord& r) {
   return false;
 }
 
+void SphSolver::completeStage(SolverObserver& observer) {
+  stage_complete_ = true;
+  observer.stageCompleted(*this, stage_);
+  if (stage_ == Stage::Gravity && settings_.loading.mode == LoadingMode::TwoStage) {
+    observer.snapshot(*this);
+    beginStage(Stage::Failure, observer);
+    stage_complete_ = false;
+  } else {
+    finished_ = true;
+  }
+}
+
 void SphSolver::run(SolverObserver& observer) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto& T = settings_.time;
-  beginStage(settings_.loading.mode == LoadingMode::Dynamic ? Stage::Dynamic : Stage::Gravity, observer);
-  observer.snapshot(*this);
-  observer.history(measure());
-  double next_history = time_ + T.history_interval;
-  double next_output = time_ + T.output_interval;
-  auto last_progress = t0;
-  std::size_t last_progress_step = 0;
   finished_ = false;
+  if (!started_) {
+    beginStage(settings_.loading.mode == LoadingMode::Dynamic ? Stage::Dynamic : Stage::Gravity, observer);
+    next_history_ = time_ + T.history_interval;
+    next_output_ = time_ + T.output_interval;
+    started_ = true;
+    observer.snapshot(*this);
+    observer.history(measure());
+  } else if (stage_complete_) {
+    completeStage(observer);  // resume after a completed stage: start the next one
+  }
+  auto last_progress = t0;
+  std::size_t last_progress_step = steps_;
 
   while (!finished_ && time_ < T.end) {
     step();
-    if (time_ + 1e-12 >= next_history || time_ >= T.end) {
+    if (time_ + 1e-12 >= next_history_ || time_ >= T.end) {
       checkFinite();
-      next_history += T.history_interval;
+      next_history_ += T.history_interval;
       HistoryRecord r = measure();
       const bool done = stageFinished(r);
       r.mean_acceleration = detector_.meanAcceleration();
       observer.history(r);
-      if (done) {
-        if (stage_ == Stage::Gravity && settings_.loading.mode == LoadingMode::TwoStage) {
-          observer.snapshot(*this);
-          beginStage(Stage::Failure, observer);
-        } else {
-          finished_ = true;
-        }
-      }
+      if (done) completeStage(observer);
     }
-    if (time_ + 1e-12 >= next_output && !finished_) {
-      next_output += T.output_interval;
+    if (time_ + 1e-12 >= next_output_ && !finished_) {
+      next_output_ += T.output_interval;
       observer.snapshot(*this);
     }
     const auto now = std::chrono::steady_clock::now();
@@ -232,6 +242,82 @@ void SphSolver::run(SolverObserver& observer) {
   checkFinite();
   observer.snapshot(*this);
   wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+SolverState SphSolver::state() const {
+  SolverState s;
+  const ParticleSet& p = particles_;
+  s.time = time_;
+  s.step = steps_;
+  s.stage = toString(stage_);
+  s.stage_complete = stage_complete_;
+  s.stage_start = stage_start_;
+  s.quiet_since = quiet_since_;
+  s.equilibrium_time = equilibrium_time_ ? *equilibrium_time_ : -1.0;
+  s.next_history = next_history_;
+  s.next_output = next_output_;
+  s.detector_start = detector_.startTime();
+  detector_.samples(s.detector_times, s.detector_speeds);
+  s.id = p.id;
+  for (ParticleKind k : p.kind) s.kind.push_back(static_cast<std::uint8_t>(k));
+  s.position = p.position;
+  s.initial_position = p.initial_position;
+  s.stage_reference = stage_reference_;
+  s.velocity = p.velocity;
+  s.acceleration = p.acceleration;
+  s.mass = p.mass;
+  s.density = p.density;
+  s.plastic_strain = p.plastic_strain;
+  s.plastic_strain_rate = p.plastic_strain_rate;
+  s.von_mises_plastic_strain = p.von_mises_plastic_strain;
+  s.stress = p.stress;
+  return s;
+}
+
+void SphSolver::restore(const SolverState& s) {
+  ParticleSet& p = particles_;
+  const std::size_t n = p.size();
+  auto sized = [n](std::size_t m) { return m == n; };
+  if (!sized(s.position.size()) || !sized(s.id.size()) || !sized(s.kind.size()) || !sized(s.velocity.size()) ||
+      !sized(s.stress.size()) || !sized(s.mass.size()) || !sized(s.density.size()) ||
+      !sized(s.initial_position.size()) || !sized(s.stage_reference.size()) || !sized(s.acceleration.size()) ||
+      !sized(s.plastic_strain.size()) || !sized(s.plastic_strain_rate.size()) ||
+      !sized(s.von_mises_plastic_strain.size()))
+    throw std::invalid_argument("checkpoint holds " + std::to_string(s.position.size()) +
+                                " particles, the scene makes " + std::to_string(n) +
+                                " (different geometry or spacing)");
+  for (std::size_t a = 0; a < n; ++a)
+    if (s.id[a] != p.id[a] || s.kind[a] != static_cast<std::uint8_t>(p.kind[a]))
+      throw std::invalid_argument("checkpoint particles do not match the scene's (different geometry?)");
+  Stage stage;
+  if (s.stage == "gravity") stage = Stage::Gravity;
+  else if (s.stage == "failure") stage = Stage::Failure;
+  else if (s.stage == "dynamic") stage = Stage::Dynamic;
+  else throw std::invalid_argument("checkpoint has an unknown stage '" + s.stage + "'");
+
+  p.position = s.position;
+  p.initial_position = s.initial_position;
+  p.velocity = s.velocity;
+  p.acceleration = s.acceleration;
+  p.mass = s.mass;
+  p.density = s.density;
+  p.stress = s.stress;
+  p.plastic_strain = s.plastic_strain;
+  p.plastic_strain_rate = s.plastic_strain_rate;
+  p.von_mises_plastic_strain = s.von_mises_plastic_strain;
+  stage_reference_ = s.stage_reference;
+  time_ = s.time;
+  steps_ = s.step;
+  stage_ = stage;
+  stage_start_ = s.stage_start;
+  quiet_since_ = s.quiet_since;
+  equilibrium_time_ = s.equilibrium_time >= 0.0 ? std::optional<double>(s.equilibrium_time) : std::nullopt;
+  next_history_ = s.next_history;
+  next_output_ = s.next_output;
+  stage_complete_ = s.stage_complete;
+  model_->setCohesion(stage_ == Stage::Gravity ? settings_.loading.gravity_cohesion : settings_.material.cohesion);
+  detector_.restore(s.detector_start, s.detector_times, s.detector_speeds);
+  started_ = true;
 }
 
 }  // namespace landslide

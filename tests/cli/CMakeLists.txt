@@ -3,13 +3,14 @@ add_executable(cli_tests
   BadInputTest.cpp
   DefaultSceneTest.cpp
   LemCommandTest.cpp
+  RestartTest.cpp
   SceneDocsTest.cpp
 )
 target_compile_definitions(cli_tests PRIVATE
   LANDSLIDE_EXE="$<TARGET_FILE:landslide>"
   LANDSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LANDSLIDE_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(cli_tests PRIVATE landslide_app GTest::gtest_main VTK::IOXML)
+target_link_libraries(cli_tests PRIVATE landslide_app Landslide::io GTest::gtest_main VTK::IOXML)
 add_dependencies(cli_tests landslide)
 vtk_module_autoinit(TARGETS cli_tests MODULES VTK::IOXML)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

@@ -4,6 +4,7 @@
 // has failed if its mean displacement, normalised by the slope height, then exceeds a threshold.
 #include <deque>
 #include <string>
+#include <vector>
 
 namespace landslide {
 
@@ -41,6 +42,10 @@ class FailureDetector {
     return mean_displacement / settings_.slope_height;
   }
   const FailureDecision& decision() const { return decision_; }
+  double startTime() const { return start_; }
+  // The samples of the current window, for checkpoints; restore() resumes from them.
+  void samples(std::vector<double>& times, std::vector<double>& speeds) const;
+  void restore(double start, const std::vector<double>& times, const std::vector<double>& speeds);
   const FailureSettings& settings() const { return settings_; }
 
  private:

@@ -15,6 +15,7 @@
 #include "landslide/ParticleSet.hpp"
 #include "landslide/SlopeGeometry.hpp"
 #include "landslide/SmoothingKernel.hpp"
+#include "landslide/SolverState.hpp"
 #include "landslide/SphEquations.hpp"
 #include "landslide/WallBoundary.hpp"
 
@@ -90,6 +91,8 @@ class SolverObserver {
   virtual void snapshot(const class SphSolver&) {}
   virtual void history(const HistoryRecord&) {}
   virtual void stageStarted(const class SphSolver&, Stage) {}
+  // A stage reached its end condition (called before the next stage starts).
+  virtual void stageCompleted(const class SphSolver&, Stage) {}
   virtual void progress(const ProgressInfo&) {}
 };
 
@@ -103,8 +106,14 @@ class SphSolver {
  public:
   explicit SphSolver(const SolverSettings& settings);
 
-  // Runs to the end time, the failure decision, or (Gravity mode) equilibrium.
+  // Runs to the end time, the failure decision, or (Gravity mode) equilibrium. After restore() it
+  // continues from the restored state.
   void run(SolverObserver& observer);
+
+  // The full state, for checkpoints, and its inverse. restore() needs a solver built from a scene with
+  // the same geometry and spacing (the same particles); it throws std::invalid_argument otherwise.
+  SolverState state() const;
+  void restore(const SolverState& s);
   // One time step (eqs. 1-6, 14-17).
   void step();
 
@@ -131,6 +140,7 @@ class SphSolver {
   void updateStress(double dt);
   void checkFinite() const;
   bool stageFinished(const HistoryRecord& r);
+  void completeStage(SolverObserver& observer);
 
   SolverSettings settings_;
   Domain domain_;
@@ -149,6 +159,10 @@ class SphSolver {
   std::optional<double> equilibrium_time_;
   std::size_t steps_ = 0;
   double wall_seconds_ = 0.0;
+  double next_history_ = 0.0;
+  double next_output_ = 0.0;
+  bool started_ = false;
+  bool stage_complete_ = false;
   bool finished_ = false;
 };
 

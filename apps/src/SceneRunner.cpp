@@ -1,0 +1,128 @@
+#include "SceneRunner.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <iostream>
+
+#include "AtomicFile.hpp"
+#include "Commands.hpp"
+#include "ProgressReporter.hpp"
+#include "RunRecorder.hpp"
+#include "landslide/SphSolver.hpp"
+#include "landslide/io/Checkpoint.hpp"
+
+namespace fs = std::filesystem;
+
+namespace landslide::app {
+
+namespace {
+
+// With --force, only the files a run writes are removed, never anything else in the directory.
+void clearPreviousRun(const fs::path& dir) {
+  std::error_code ec;
+  for (const char* f : {"sph.pvd", "boundary.vtu", "history.csv", "summary.json", "scene.yaml", "checkpoint.h5",
+                        "checkpoint_gravity.h5"})
+    fs::remove(dir / f, ec);
+  fs::remove_all(dir / "sph", ec);
+}
+
+nlohmann::json failureJson(const SphSolver& solver) {
+  const FailureDecision& d = solver.failureDetector().decision();
+  return {{"detected", d.failed},
+          {"decided", d.decided},
+          {"time_s", d.decided ? nlohmann::json(d.time) : nlohmann::json(nullptr)},
+          {"normalised_displacement", d.normalised_displacement},
+          {"mean_acceleration_m_s2", d.mean_acceleration},
+          {"decided_by", d.reason},
+          {"displacement_threshold", solver.settings().failure.displacement_threshold},
+          {"slope_height_m", solver.settings().failure.slope_height}};
+}
+
+}  // namespace
+
+std::string checkOutputDirectory(const fs::path& dir, bool force) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) return "--out " + dir.string() + " exists and is not a directory";
+    if (!force)
+      return "--out " + dir.string() + " already exists; choose another directory or pass --force to overwrite it";
+    if (::access(dir.c_str(), W_OK) != 0) return "--out " + dir.string() + " is not writable";
+    return "";
+  }
+  fs::path parent = fs::absolute(dir, ec).parent_path();
+  while (!parent.empty() && !fs::exists(parent, ec)) parent = parent.parent_path();
+  if (parent.empty() || ::access(parent.c_str(), W_OK) != 0)
+    return "--out " + dir.string() + " cannot be created (" + parent.string() + " is not writable)";
+  return "";
+}
+
+RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::string>& sets) {
+  io::Checkpoint c = io::readCheckpoint(checkpoint);
+  return {Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.state)};
+}
+
+RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
+  const SolverSettings settings = scene.solverSettings();
+  SphSolver solver(settings);
+  if (setup.restart) solver.restore(*setup.restart);  // throws before anything is written
+  const std::size_t first_step = solver.stepCount();
+
+  ProgressReporter progress(setup.quiet);
+  progress.message("landslide " + versionString() + ": " + std::to_string(solver.particles().soilCount()) +
+                   " soil + " + std::to_string(solver.particles().boundaryCount()) + " boundary particles, " +
+                   std::to_string(omp_get_max_threads()) + " threads, dt = " + std::to_string(solver.timeStep()) +
+                   " s" + (setup.restart ? ", restarted at t = " + std::to_string(solver.time()) + " s" : ""));
+
+  if (fs::exists(dir)) clearPreviousRun(dir);
+  fs::create_directories(dir);
+  const std::string scene_yaml = scene.toYaml();
+  writeFileAtomically(dir / "scene.yaml", scene_yaml);
+  const VtuEncoding encoding = std::get<std::string>(scene.value("output.vtu_encoding")) == "appended_raw"
+                                   ? VtuEncoding::AppendedRaw
+                                   : VtuEncoding::InlineBase64;
+  RunRecorder recorder(dir, progress, encoding, scene_yaml);
+
+  RunOutcome out;
+  out.ok = true;
+  try {
+    solver.run(recorder);
+  } catch (const NumericalFailure& e) {
+    out.ok = false;
+    out.error = e.what();
+  }
+  progress.finish();
+  recorder.writeHistory();
+
+  const auto& p = solver.particles();
+  const double wall = solver.wallSeconds();
+  const double steps = static_cast<double>(solver.stepCount() - first_step);
+  nlohmann::json summary = {
+      {"version", versionString()},
+      {"status", out.ok ? "completed" : "numerical_failure"},
+      {"scene_file", setup.scene_file},
+      {"scene", scene.toJson()},
+      {"particles", {{"soil", p.soilCount()}, {"boundary", p.boundaryCount()}, {"total", p.size()}}},
+      {"steps", solver.stepCount() - first_step},
+      {"simulated_time_s", solver.time()},
+      {"wall_time_s", wall},
+      {"threads", omp_get_max_threads()},
+      {"particle_steps_per_second", wall > 0 ? p.soilCount() * steps / wall : 0.0},
+      {"total_particle_steps_per_second", wall > 0 ? p.size() * steps / wall : 0.0},
+      {"smoothing_length_m", solver.smoothingLength()},
+      {"snapshots", recorder.snapshotCount()},
+      {"stages", recorder.stageStartTimes()},
+      {"checkpoint", (dir / "checkpoint.h5").string()},
+  };
+  if (setup.restart) summary["restarted_from"] = {{"file", setup.restart_file}, {"time_s", setup.restart->time}};
+  if (solver.equilibriumTime()) summary["equilibrium_time_s"] = *solver.equilibriumTime();
+  else summary["equilibrium_time_s"] = nullptr;
+  if (fs::exists(dir / "checkpoint_gravity.h5")) summary["gravity_checkpoint"] = (dir / "checkpoint_gravity.h5").string();
+  if (settings.loading.mode == LoadingMode::TwoStage) summary["failure"] = failureJson(solver);
+  if (!out.ok) summary["error"] = out.error;
+  writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
+  out.summary = std::move(summary);
+  return out;
+}
+
+}  // namespace landslide::app

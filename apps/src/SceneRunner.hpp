@@ -1,0 +1,42 @@
+#pragma once
+// Runs one resolved scene into an output directory: the solver, its recorder, checkpoints and
+// summary.json. Shared by `run`, `critical-cohesion` and `factor-of-safety`.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "Scene.hpp"
+#include "landslide/SolverState.hpp"
+
+namespace landslide::app {
+
+struct RunSetup {
+  std::string scene_file;               // reported in summary.json
+  std::optional<SolverState> restart;   // continue from this state instead of starting at rest
+  std::string restart_file;
+  bool quiet = false;
+};
+
+struct RunOutcome {
+  bool ok = false;            // false: numerical failure (the last good state is kept)
+  std::string error;
+  nlohmann::json summary;     // as written to DIR/summary.json
+};
+
+// `dir` must have been checked (checkOutputDirectory); it is created. Throws std::invalid_argument when
+// the restart state does not fit the scene's particles.
+RunOutcome runScene(const Scene& scene, const std::filesystem::path& dir, const RunSetup& setup);
+
+// Refuses an output directory that exists (unless forced) or cannot be created; touches nothing.
+// Returns the problem, or an empty string.
+std::string checkOutputDirectory(const std::filesystem::path& dir, bool force);
+
+// Reads a checkpoint and resolves its scene with `sets` applied; throws SceneError or CheckpointError.
+struct RestartInput {
+  Scene scene;
+  SolverState state;
+};
+RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::string>& sets);
+
+}  // namespace landslide::app

@@ -1,0 +1,32 @@
+#pragma once
+// HDF5 checkpoints of a solver state, with the resolved scene that produced it.
+// Kept apart from the physics: the core knows SolverState, only this part knows HDF5.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "landslide/SolverState.hpp"
+
+namespace landslide::io {
+
+inline constexpr int kCheckpointFormatVersion = 1;
+
+struct Checkpoint {
+  SolverState state;
+  std::string scene_yaml;        // the resolved scene of the run that wrote it
+  std::string software_version;  // landslide version that wrote it
+  int format_version = kCheckpointFormatVersion;
+};
+
+// A file that is missing, not HDF5, truncated, of another format version, or lacks a field.
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes atomically (temporary file, then rename): an existing checkpoint is replaced only by a
+// complete one.
+void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c);
+Checkpoint readCheckpoint(const std::filesystem::path& path);
+
+}  // namespace landslide::io
