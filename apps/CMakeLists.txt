@@ -9,6 +9,8 @@ add_library(landslide_app STATIC
   src/Scene.cpp
   src/SceneRunner.cpp
   src/SceneSchema.cpp
+  src/StrengthCommands.cpp
+  src/StrengthSearch.cpp
   src/Version.cpp
   src/VtuWriter.cpp
 )

@@ -1,6 +1,7 @@
 #pragma once
 // The landslide subcommands. Each returns the process exit status:
 // 0 success, 1 the run failed (numerical failure, I/O), 2 bad input (nothing written).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,20 @@ struct LemOptions {
   bool json = false;
 };
 
+// critical-cohesion and factor-of-safety.
+struct SearchOptions {
+  std::string scene;
+  std::string out;
+  std::string restart;  // reuse this gravity-stage checkpoint instead of running stage 1
+  std::vector<std::string> sets;
+  std::optional<double> low, high, tolerance;
+  int threads = 0;
+  bool force = false;
+};
+
 int runCommand(const RunOptions& o);
+int criticalCohesionCommand(const SearchOptions& o);
+int factorOfSafetyCommand(const SearchOptions& o);
 int lemCommand(const LemOptions& o);
 int checkCommand(const std::string& scene, const std::vector<std::string>& sets);
 // Prints every scene error on stderr.

@@ -384,6 +384,7 @@ SolverSettings Scene::solverSettings() const {
   s.failure.acceleration_tolerance = number("failure.acceleration_tolerance");
   s.failure.min_time = number("failure.min_time");
   s.failure.window = number("failure.window");
+  s.failure.projection_time = number("failure.projection_time");
   const double H = number("failure.slope_height");
   s.failure.slope_height = H > 0.0 ? H : s.geometry.slopeHeight();
   if (!(s.failure.slope_height > 0.0)) s.failure.slope_height = s.geometry.surface.front().second - s.geometry.base;

@@ -89,6 +89,9 @@ std::vector<KeySpec> buildKeys() {
   k.push_back(number("failure.min_time", "0.5", 0.0, std::nullopt, "s",
                      "time after the cohesion drop before a decision may be taken"));
   k.push_back(positive("failure.window", "0.5", "s", "time window over which dV/dt is fitted (least squares)"));
+  k.push_back(number("failure.projection_time", "1.0", 0.0, std::nullopt, "s",
+                     "stable only if the displacement extrapolated this far at its current rate stays below the "
+                     "threshold"));
   k.push_back(number("failure.slope_height", "0", 0.0, std::nullopt, "m",
                      "height normalising the displacement; 0: highest minus lowest surface point"));
   k.push_back(boolean("failure.stop_on_decision", "true", "stop the run once failed/stable is decided"));

@@ -35,6 +35,25 @@ int main(int argc, char** argv) {
   lem_cmd->add_flag("--critical-cohesion", lem.critical_cohesion, "Also find the cohesion at which F = 1");
   lem_cmd->add_flag("--json", lem.json, "Print one JSON object");
 
+  SearchOptions cc, fos;
+  auto addSearch = [&](const char* name, const char* help, SearchOptions& so, const char* what) {
+    auto* c = app.add_subcommand(name, help);
+    c->add_option("scene", so.scene, "Scene file (YAML)")->required();
+    c->add_option("--out", so.out, "Output directory")->required();
+    c->add_option("--low", so.low, std::string("Lower end of the search (") + what + ")");
+    c->add_option("--high", so.high, std::string("Upper end of the search (") + what + ")");
+    c->add_option("--tolerance", so.tolerance, "Stop once the bracket is narrower than this");
+    c->add_option("--restart", so.restart, "Reuse a gravity-stage checkpoint (DIR/gravity/checkpoint_gravity.h5)");
+    c->add_option("--set", so.sets, "Override a scene key: KEY=VALUE")->take_all()->allow_extra_args(false);
+    c->add_option("--threads", so.threads, "OpenMP threads");
+    c->add_flag("--force", so.force, "Overwrite an earlier search in --out");
+    return c;
+  };
+  auto* cc_cmd = addSearch("critical-cohesion", "Bisection on material.cohesion for the failure threshold", cc,
+                           "Pa; default 1000 to 10000, tolerance 250");
+  auto* fos_cmd = addSearch("factor-of-safety", "Strength-reduction factor of safety (c and tan(phi) reduced together)",
+                            fos, "factor; default 0.5 to 3, tolerance 0.02");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,6 +64,8 @@ int main(int argc, char** argv) {
     if (*run_cmd) return runCommand(run);
     if (*check_cmd) return checkCommand(check_scene, check_sets);
     if (*lem_cmd) return lemCommand(lem);
+    if (*cc_cmd) return criticalCohesionCommand(cc);
+    if (*fos_cmd) return factorOfSafetyCommand(fos);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitRunFailed;

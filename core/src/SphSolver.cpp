@@ -257,7 +257,7 @@ SolverState SphSolver::state() const {
   s.next_history = next_history_;
   s.next_output = next_output_;
   s.detector_start = detector_.startTime();
-  detector_.samples(s.detector_times, s.detector_speeds);
+  detector_.samples(s.detector_times, s.detector_speeds, s.detector_displacements, s.detector_critical_seen);
   s.id = p.id;
   for (ParticleKind k : p.kind) s.kind.push_back(static_cast<std::uint8_t>(k));
   s.position = p.position;
@@ -316,7 +316,8 @@ void SphSolver::restore(const SolverState& s) {
   next_output_ = s.next_output;
   stage_complete_ = s.stage_complete;
   model_->setCohesion(stage_ == Stage::Gravity ? settings_.loading.gravity_cohesion : settings_.material.cohesion);
-  detector_.restore(s.detector_start, s.detector_times, s.detector_speeds);
+  detector_.restore(s.detector_start, s.detector_times, s.detector_speeds, s.detector_displacements,
+                    s.detector_critical_seen);
   started_ = true;
 }
 

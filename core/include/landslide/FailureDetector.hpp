@@ -14,6 +14,9 @@ struct FailureSettings {
   double min_time = 0.5;                  // s after the cohesion drop before a decision may be taken
   double window = 0.5;                    // s over which dV/dt is fitted (averages out elastic ringing)
   double slope_height = 10.0;             // m
+  // A critical point is read as "stable" only if the displacement, extrapolated this far (s) at its
+  // current rate, stays below the threshold: at the speed peak of a slow slide dV/dt is zero too.
+  double projection_time = 1.0;
 };
 
 struct FailureDecision {
@@ -32,7 +35,9 @@ class FailureDetector {
   // Starts watching at the cohesion drop.
   void start(double time);
   // Feeds one sample: mass-weighted mean speed (m/s) and mean displacement since the drop (m).
-  // Returns true when this sample took the decision.
+  // Returns true when this sample took the decision: failed once a critical point has been reached and
+  // the normalised displacement exceeds the threshold; stable at a critical point where the displacement,
+  // projected over projection_time, stays below it.
   bool sample(double time, double mean_speed, double mean_displacement);
   // Forces a decision from the current displacement (end of the allowed time).
   void decideNow(double time, double mean_displacement);
@@ -44,16 +49,21 @@ class FailureDetector {
   const FailureDecision& decision() const { return decision_; }
   double startTime() const { return start_; }
   // The samples of the current window, for checkpoints; restore() resumes from them.
-  void samples(std::vector<double>& times, std::vector<double>& speeds) const;
-  void restore(double start, const std::vector<double>& times, const std::vector<double>& speeds);
+  void samples(std::vector<double>& times, std::vector<double>& speeds, std::vector<double>& displacements,
+               bool& critical_seen) const;
+  void restore(double start, const std::vector<double>& times, const std::vector<double>& speeds,
+               const std::vector<double>& displacements, bool critical_seen);
   const FailureSettings& settings() const { return settings_; }
 
  private:
   struct Sample {
-    double t, v;
+    double t, v, d;  // time, mean speed, mean displacement since the drop
   };
+  static double slope(const std::deque<Sample>& s, double Sample::*field);
   FailureSettings settings_;
   double start_ = 0.0;
+  bool critical_seen_ = false;
+  double displacement_rate_ = 0.0;
   std::deque<Sample> samples_;
   double acceleration_ = 0.0;
   FailureDecision decision_;

@@ -21,8 +21,9 @@ struct SolverState {
   double next_history = 0.0;
   double next_output = 0.0;
   // Failure detector memory.
-  std::vector<double> detector_times, detector_speeds;
+  std::vector<double> detector_times, detector_speeds, detector_displacements;
   double detector_start = 0.0;
+  bool detector_critical_seen = false;
   // Particles (all of them, soil first).
   std::vector<std::int64_t> id;
   std::vector<std::uint8_t> kind;

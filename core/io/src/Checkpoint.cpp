@@ -140,6 +140,7 @@ void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
     writeScalar(f, "next_history", H5T_NATIVE_DOUBLE, s.next_history);
     writeScalar(f, "next_output", H5T_NATIVE_DOUBLE, s.next_output);
     writeScalar(f, "detector_start", H5T_NATIVE_DOUBLE, s.detector_start);
+    writeScalar(f, "detector_critical_seen", H5T_NATIVE_INT, s.detector_critical_seen ? 1 : 0);
     const hsize_t n = s.position.size();
     writeDataset(f, "id", H5T_NATIVE_INT64, s.id.data(), n, 1);
     writeDataset(f, "kind", H5T_NATIVE_UINT8, s.kind.data(), n, 1);
@@ -157,6 +158,7 @@ void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
     if (m > 0) {
       writeDataset(f, "detector_times", H5T_NATIVE_DOUBLE, s.detector_times.data(), m, 1);
       writeDataset(f, "detector_speeds", H5T_NATIVE_DOUBLE, s.detector_speeds.data(), m, 1);
+      writeDataset(f, "detector_displacements", H5T_NATIVE_DOUBLE, s.detector_displacements.data(), m, 1);
     }
     if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) throw CheckpointError("cannot write checkpoint " + path.string());
   }
@@ -197,6 +199,7 @@ Checkpoint readCheckpoint(const std::filesystem::path& path) {
   s.next_history = readScalar<double>(f, path, "next_history", H5T_NATIVE_DOUBLE);
   s.next_output = readScalar<double>(f, path, "next_output", H5T_NATIVE_DOUBLE);
   s.detector_start = readScalar<double>(f, path, "detector_start", H5T_NATIVE_DOUBLE);
+  s.detector_critical_seen = readScalar<int>(f, path, "detector_critical_seen", H5T_NATIVE_INT) != 0;
 
   const hsize_t n = datasetRows(f, "position");
   if (n == 0) throw CheckpointError(path.string() + ": checkpoint holds no particles");
@@ -228,6 +231,7 @@ Checkpoint readCheckpoint(const std::filesystem::path& path) {
   if (const hsize_t m = datasetRows(f, "detector_times"); m > 0) {
     readDataset(f, path, "detector_times", H5T_NATIVE_DOUBLE, s.detector_times, m, 1);
     readDataset(f, path, "detector_speeds", H5T_NATIVE_DOUBLE, s.detector_speeds, m, 1);
+    readDataset(f, path, "detector_displacements", H5T_NATIVE_DOUBLE, s.detector_displacements, m, 1);
   }
   return c;
 }

@@ -1,0 +1,185 @@
+// `landslide critical-cohesion` and `landslide factor-of-safety`: searches over repeated failure-stage
+// runs that all start from one gravity-stage checkpoint.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "AtomicFile.hpp"
+#include "Commands.hpp"
+#include "SceneRunner.hpp"
+#include "StrengthSearch.hpp"
+#include "landslide/LimitEquilibrium.hpp"
+#include "landslide/io/Checkpoint.hpp"
+
+namespace fs = std::filesystem;
+
+namespace landslide::app {
+
+namespace {
+
+std::string number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// Shared driver: validates, runs or reuses stage 1, bisects, writes summary.json and the plot.
+int strengthSearch(const SearchOptions& o, const std::string& kind) {
+  const bool cohesion = kind == "critical-cohesion";
+  std::optional<Scene> base;
+  try {
+    base = Scene::load(o.scene, o.sets);
+  } catch (const SceneError& e) {
+    printSceneErrors(e.messages());
+    return kExitBadInput;
+  }
+  const double low = o.low ? *o.low : (cohesion ? 1000.0 : 0.5);
+  const double high = o.high ? *o.high : (cohesion ? 10000.0 : 3.0);
+  const double tol = o.tolerance ? *o.tolerance : (cohesion ? 250.0 : 0.02);
+  if (!(low >= 0.0) || !(high > low) || !(tol > 0.0) || (!cohesion && !(low > 0.0))) {
+    std::cerr << "error: --low " << low << " --high " << high << " --tolerance " << tol
+              << " is not allowed; allowed: 0 " << (cohesion ? "<=" : "<") << " low < high and tolerance > 0\n";
+    return kExitBadInput;
+  }
+  const fs::path dir = o.out;
+  if (const std::string problem = checkOutputDirectory(dir, o.force); !problem.empty()) {
+    std::cerr << "error: " << problem << "\nlandslide: nothing was written\n";
+    return kExitBadInput;
+  }
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(dir);
+
+  // Stage 1, shared by every trial: run it here unless a checkpoint from an earlier search is given.
+  std::optional<SolverState> gravity;
+  std::string gravity_file;
+  if (!o.restart.empty()) {
+    try {
+      gravity = io::readCheckpoint(o.restart).state;
+    } catch (const io::CheckpointError& e) {
+      std::cerr << "error: --restart " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    gravity_file = o.restart;
+  } else {
+    std::vector<std::string> sets = o.sets;
+    sets.push_back("loading.mode=gravity");
+    const Scene g = Scene::load(o.scene, sets);
+    std::cerr << "landslide " << kind << ": stage 1 (damped gravity, large cohesion) ...\n";
+    RunOutcome r = runScene(g, dir / "gravity", {o.scene, std::nullopt, "", true});
+    if (!r.ok) {
+      std::cerr << "error: stage 1: " << r.error << "\n";
+      return kExitRunFailed;
+    }
+    gravity_file = (dir / "gravity" / "checkpoint_gravity.h5").string();
+    gravity = io::readCheckpoint(gravity_file).state;
+    std::cerr << "landslide " << kind << ": stage 1 reached equilibrium at t = "
+              << r.summary["equilibrium_time_s"] << " s in " << r.summary["wall_time_s"].get<double>() << " s\n";
+  }
+
+  const MaterialParameters m = base->solverSettings().material;
+  auto sceneFor = [&](double x) {
+    std::vector<std::string> sets = o.sets;
+    sets.push_back("loading.mode=two_stage");
+    if (cohesion) {
+      sets.push_back("material.cohesion=" + number(x));
+    } else {  // strength reduction: c / F and tan(phi) / F together; psi never above the reduced phi
+      const double phi = std::atan(std::tan(m.friction_angle * M_PI / 180.0) / x) * 180.0 / M_PI;
+      sets.push_back("material.cohesion=" + number(m.cohesion / x));
+      sets.push_back("material.friction_angle=" + number(phi));
+      sets.push_back("material.dilatancy_angle=" + number(std::min(m.dilatancy_angle, phi)));
+    }
+    return Scene::load(o.scene, sets);
+  };
+  auto trial = [&](double x) {
+    const std::string name = (cohesion ? "c_" : "F_") + number(x);
+    const fs::path run_dir = dir / "runs" / name;
+    const Scene s = sceneFor(x);
+    RunOutcome r = runScene(s, run_dir, {o.scene, gravity, gravity_file, true});
+    TrialRun t;
+    t.parameter = x;
+    t.ok = r.ok;
+    t.dir = run_dir.string();
+    t.wall_time_s = r.summary["wall_time_s"].get<double>();
+    const auto& f = r.summary["failure"];
+    t.failed = !r.ok || f["detected"].get<bool>();  // a blown-up run is not a stable slope
+    t.decision_time_s = f["time_s"].is_null() ? 0.0 : f["time_s"].get<double>();
+    t.normalised_displacement = f["normalised_displacement"].get<double>();
+    t.decided_by = r.ok ? f["decided_by"].get<std::string>() : "numerical_failure";
+    std::cerr << "  " << (cohesion ? "c = " + number(x) + " Pa" : "F = " + number(x)) << ": "
+              << (t.failed ? "FAILED" : "stable") << " (normalised displacement " << t.normalised_displacement
+              << ", decided at t = " << t.decision_time_s << " s by " << t.decided_by << ", " << t.wall_time_s
+              << " s)\n";
+    return t;
+  };
+  const BisectionResult b = bisect(low, high, tol, cohesion, trial);
+
+  // The classical answer beside the SPH one.
+  const SolverSettings st = base->solverSettings();
+  const SoilStrength strength{m.density * st.loading.gravity, m.cohesion, m.friction_angle};
+
+  nlohmann::json runs = nlohmann::json::array();
+  for (const TrialRun& t : b.runs) {
+    auto j = toJson(t);
+    j[cohesion ? "cohesion" : "factor"] = t.parameter;
+    char label[32];
+    std::snprintf(label, sizeof label, cohesion ? "%.3g kPa" : "F %.3g", cohesion ? t.parameter / 1000.0 : t.parameter);
+    j["label"] = label;
+    runs.push_back(j);
+  }
+  auto bound = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  nlohmann::json summary = {{"version", versionString()},
+                            {"command", kind},
+                            {"scene_file", o.scene},
+                            {"scene", base->toJson()},
+                            {"gravity_checkpoint", gravity_file},
+                            {"search", {{"low", low}, {"high", high}, {"tolerance", tol}}},
+                            {"runs", runs},
+                            {"parameter_label", cohesion ? "cohesion" : "strength reduction factor"},
+                            {"displacement_threshold", st.failure.displacement_threshold},
+                            {"bracketed", b.bracketed()},
+                            {"threads", omp_get_max_threads()}};
+  std::string answer;
+  if (cohesion) {
+    const double estimate = b.bracketed() ? 0.5 * (*b.stable_bound + *b.failed_bound) : NAN;
+    summary["critical_cohesion"] = {{"stable_min", bound(b.stable_bound)},
+                                    {"failed_max", bound(b.failed_bound)},
+                                    {"estimate", b.bracketed() ? nlohmann::json(estimate) : nlohmann::json(nullptr)}};
+    summary["bishop_critical_cohesion"] = criticalCohesionLem(st.geometry, strength, 1.0);
+    answer = b.bracketed() ? "critical cohesion " + number(estimate) + " Pa (stable at " + number(*b.stable_bound) +
+                                 ", failed at " + number(*b.failed_bound) + " Pa); Bishop: " +
+                                 number(summary["bishop_critical_cohesion"].get<double>()) + " Pa"
+                           : "not bracketed: the slope " +
+                                 std::string(b.failed_bound ? "fails at --high" : "stands at --low") +
+                                 "; widen --low/--high";
+  } else {
+    const double estimate = b.bracketed() ? 0.5 * (*b.stable_bound + *b.failed_bound) : NAN;
+    summary["factor_of_safety"] = {{"stable_max", bound(b.stable_bound)},
+                                   {"failed_min", bound(b.failed_bound)},
+                                   {"estimate", b.bracketed() ? nlohmann::json(estimate) : nlohmann::json(nullptr)}};
+    summary["bishop_factor_of_safety"] = findCriticalCircle(st.geometry, strength).factor_of_safety;
+    answer = b.bracketed() ? "factor of safety " + number(estimate) + " (stable at F = " + number(*b.stable_bound) +
+                                 ", failed at F = " + number(*b.failed_bound) + "); Bishop: " +
+                                 number(summary["bishop_factor_of_safety"].get<double>())
+                           : "not bracketed: the slope " +
+                                 std::string(b.failed_bound ? "fails at --low" : "stands at --high") +
+                                 "; widen --low/--high";
+  }
+  summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
+  plotDisplacement(dir, summary["parameter_label"]);
+  std::cout << "landslide " << kind << ": " << answer << "\n"
+            << "  summary: " << (dir / "summary.json").string() << "\n"
+            << "  plot:    " << (dir / "displacement.png").string() << "\n";
+  return b.bracketed() ? kExitOk : kExitRunFailed;
+}
+
+}  // namespace
+
+int criticalCohesionCommand(const SearchOptions& o) { return strengthSearch(o, "critical-cohesion"); }
+int factorOfSafetyCommand(const SearchOptions& o) { return strengthSearch(o, "factor-of-safety"); }
+
+}  // namespace landslide::app
