@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
+#include <vector>
 
 #include "landslide/ParallelFor.hpp"
 
@@ -44,12 +45,16 @@ void SphEquations::computeForces(ParticleSet& p, const NeighbourList& neighbours
   const double support2 = kernel_.supportRadius() * kernel_.supportRadius();
   const bool use_art_stress = settings_.artificial_stress > 0.0;
   const double n_exp = settings_.artificial_stress_exponent;
+  std::vector<char> has_r(use_art_stress ? p.size() : 0);
+  if (use_art_stress)
+    parallelFor(0, p.size(), [&](std::size_t a) { has_r[a] = !p.artificial_stress[a].isZero(0.0); });
 
   parallelFor(0, p.soilCount(), [&](std::size_t a) {
     const Vec3& xa = p.position[a];
     const Vec3& va = p.velocity[a];
     const double rho_a = p.density[a];
     const Mat3 sa = p.stress[a] / (rho_a * rho_a);
+    const bool has_r_a = use_art_stress && has_r[a];
     Vec3 acc = Vec3::Zero();
     for (int b : neighbours.of(a)) {
       const Vec3 r = domain_.separation(xa, p.position[b]);
@@ -66,7 +71,7 @@ void SphEquations::computeForces(ParticleSet& p, const NeighbourList& neighbours
                           (0.5 * (rho_a + rho_b));
         T.diagonal().array() -= Pi;
       }
-      if (use_art_stress) {
+      if (use_art_stress && (has_r_a || has_r[b])) {  // most soil is in compression: skip the pow
         const double f = kernel_.value(d) / w_spacing_;
         T += std::pow(f, n_exp) * (p.artificial_stress[a] + p.artificial_stress[b]);
       }

@@ -4,6 +4,7 @@ add_executable(cli_tests
   DefaultSceneTest.cpp
   LemCommandTest.cpp
   RestartTest.cpp
+  StrengthSearchTest.cpp
   SceneDocsTest.cpp
 )
 target_compile_definitions(cli_tests PRIVATE

@@ -2,6 +2,8 @@
 add_executable(validation_tests
   ElasticWaveTest.cpp
   GeostaticTest.cpp
+  SlopeStabilityTest.cpp
+  SliceCriticalCohesionTest.cpp
 )
 target_link_libraries(validation_tests PRIVATE Landslide::core GTest::gtest_main)
 gtest_discover_tests(validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation)
