@@ -15,6 +15,7 @@ struct BadCase {
   std::string yaml;                   // scene text
   std::string set;                    // extra --set arguments
   std::vector<std::string> expected;  // substrings the message must contain
+  friend void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 };
 
 const std::string kGood =

@@ -12,6 +12,7 @@ namespace {
 struct Case {
   std::string kernel;
   int dim;
+  friend void PrintTo(const Case& c, std::ostream* os) { *os << c.kernel << " " << c.dim << "D"; }
 };
 
 class KernelTest : public ::testing::TestWithParam<Case> {};
