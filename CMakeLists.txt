@@ -34,6 +34,8 @@ set(LANDSLIDE_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOX
     FiltersPoints)
 set(LANDSLIDE_HAVE_PARAVIEW OFF)
 if(LANDSLIDE_WITH_PARAVIEW)
+  # Debian's ParaView is built with MPI; its VTK::mpi target needs MPI::MPI_C to exist.
+  find_package(MPI QUIET COMPONENTS C)
   find_package(ParaView 5.10 QUIET COMPONENTS RemotingServerManager)
   if(ParaView_FOUND)
     set(LANDSLIDE_HAVE_PARAVIEW ON)
@@ -44,7 +46,27 @@ message(STATUS "Landslide: VTK ${VTK_VERSION}, ParaView plugin: ${LANDSLIDE_HAVE
 
 add_subdirectory(core)
 add_subdirectory(apps)
-# filters/ (the VTK module) and paraview_plugins/ are added by the filters issue (see their README).
+# The filters module, built once: through the ParaView plugin when ParaView is there (the plugin's
+# module is the same library the apps link), as a plain VTK module otherwise.
+if(LANDSLIDE_HAVE_PARAVIEW)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/paraview_plugins/LandslideFilters/paraview.plugin"
+    PROVIDES_PLUGINS landslide_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS ${landslide_plugins}
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "landslide"
+    AUTOLOAD ${landslide_plugins})
+  set(LANDSLIDE_PLUGIN_DIR "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/landslide/LandslideFilters")
+else()
+  vtk_module_scan(
+    MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/filters/Landslide/vtk.module"
+    REQUEST_MODULES Landslide::Filters
+    PROVIDES_MODULES landslide_modules)
+  vtk_module_build(MODULES ${landslide_modules})
+endif()
 
 if(LANDSLIDE_BUILD_TESTS)
   enable_testing()

@@ -1,10 +1,12 @@
 # The `landslide` command line: scene parsing, running, VTU/PVD writing, reports.
 add_library(landslide_app STATIC
+  src/AnalyzeCommand.cpp
   src/AtomicFile.cpp
   src/CheckCommand.cpp
   src/LemCommand.cpp
   src/ProgressReporter.cpp
   src/RunCommand.cpp
+  src/RunAnalysis.cpp
   src/RunRecorder.cpp
   src/Scene.cpp
   src/SceneRunner.cpp
@@ -18,7 +20,7 @@ target_compile_definitions(landslide_app PRIVATE LANDSLIDE_VERSION="${PROJECT_VE
 set_target_properties(landslide_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(landslide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(landslide_app PUBLIC Landslide::core Landslide::io yaml-cpp nlohmann_json::nlohmann_json
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML Landslide::Filters)
 target_compile_options(landslide_app PRIVATE -Wall -Wextra)
 
 add_executable(landslide src/main.cpp)

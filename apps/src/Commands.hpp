@@ -39,7 +39,14 @@ struct SearchOptions {
   bool force = false;
 };
 
+struct AnalyzeOptions {
+  std::string run;
+  std::string out;  // default RUN/analysis
+  bool force = false;
+};
+
 int runCommand(const RunOptions& o);
+int analyzeCommand(const AnalyzeOptions& o);
 int criticalCohesionCommand(const SearchOptions& o);
 int factorOfSafetyCommand(const SearchOptions& o);
 int lemCommand(const LemOptions& o);

@@ -19,13 +19,15 @@ RunRecorder::RunRecorder(std::filesystem::path out_dir, ProgressReporter& progre
 void RunRecorder::snapshot(const SphSolver& solver) {
   if (solver.stepCount() == last_step_) return;
   last_step_ = solver.stepCount();
+  const SnapshotInfo info{solver.time(), solver.smoothingLength(), solver.settings().discretisation.spacing,
+                          solver.domain().dimension};
   if (!boundary_written_) {
-    writeParticlesVtu(solver.particles(), ParticleSelection::Boundary, dir_ / "boundary.vtu", encoding_);
+    writeParticlesVtu(solver.particles(), ParticleSelection::Boundary, dir_ / "boundary.vtu", info, encoding_);
     boundary_written_ = true;
   }
   char name[64];
   std::snprintf(name, sizeof name, "sph_%06zu.vtu", snapshots_);
-  writeParticlesVtu(solver.particles(), ParticleSelection::Soil, dir_ / "sph" / name, encoding_);
+  writeParticlesVtu(solver.particles(), ParticleSelection::Soil, dir_ / "sph" / name, info, encoding_);
   pvd_.add(solver.time(), std::string("sph/") + name);
   ++snapshots_;
   writeHistory();

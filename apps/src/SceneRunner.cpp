@@ -8,6 +8,7 @@
 #include "AtomicFile.hpp"
 #include "Commands.hpp"
 #include "ProgressReporter.hpp"
+#include "RunAnalysis.hpp"
 #include "RunRecorder.hpp"
 #include "landslide/SphSolver.hpp"
 #include "landslide/io/Checkpoint.hpp"
@@ -25,6 +26,7 @@ void clearPreviousRun(const fs::path& dir) {
                         "checkpoint_gravity.h5"})
     fs::remove(dir / f, ec);
   fs::remove_all(dir / "sph", ec);
+  fs::remove_all(dir / "analysis", ec);
 }
 
 nlohmann::json failureJson(const SphSolver& solver) {
@@ -120,6 +122,18 @@ RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& set
   if (fs::exists(dir / "checkpoint_gravity.h5")) summary["gravity_checkpoint"] = (dir / "checkpoint_gravity.h5").string();
   if (settings.loading.mode == LoadingMode::TwoStage) summary["failure"] = failureJson(solver);
   if (!out.ok) summary["error"] = out.error;
+  // The coupling step: a failed slope gets its slip surface and mobilised mass right away.
+  if (out.ok && summary.contains("failure") && summary["failure"]["detected"].get<bool>() &&
+      std::get<bool>(scene.value("output.analyze_failure"))) {
+    try {
+      const auto a = analyzeRun(dir, dir / "analysis");
+      summary["slip_surface"] = a["slip_surface"];
+      summary["mobilised_volume_m3"] = a["mobilised_volume_m3"];
+      summary["analysis"] = (dir / "analysis" / "analysis.json").string();
+    } catch (const std::exception& e) {
+      summary["analysis_error"] = e.what();
+    }
+  }
   writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
   out.summary = std::move(summary);
   return out;

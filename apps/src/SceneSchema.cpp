@@ -80,6 +80,9 @@ std::vector<KeySpec> buildKeys() {
   k.push_back(positive("output.interval", "0.25", "s", "simulated time between VTU snapshots"));
   k.push_back(choice("output.vtu_encoding", "inline_base64", {"inline_base64", "appended_raw"},
                      "array storage in the VTU files; appended_raw is unreadable by Debian 12's ParaView 5.11"));
+  k.push_back(boolean("output.analyze_failure", "true",
+                      "after a failed two-stage run, run the filters (slip surface, mobilised mass, ...) into "
+                      "DIR/analysis"));
   k.push_back(positive("output.history_interval", "0.01", "s", "simulated time between history.csv rows"));
 
   k.push_back(positive("failure.displacement_threshold", "0.001", "",

@@ -84,6 +84,7 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
   auto sceneFor = [&](double x) {
     std::vector<std::string> sets = o.sets;
     sets.push_back("loading.mode=two_stage");
+    sets.push_back("output.analyze_failure=false");  // trials need the decision only
     if (cohesion) {
       sets.push_back("material.cohesion=" + number(x));
     } else {  // strength reduction: c / F and tan(phi) / F together; psi never above the reduced phi

@@ -3,6 +3,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -30,7 +31,7 @@ vtkNew<vtkDoubleArray> makeArray(const char* name, int components, vtkIdType n) 
 }  // namespace
 
 void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std::filesystem::path& path,
-                       VtuEncoding encoding) {
+                       const SnapshotInfo& info, VtuEncoding encoding) {
   const std::size_t begin = which == ParticleSelection::Soil ? 0 : p.soilCount();
   const std::size_t end = which == ParticleSelection::Soil ? p.soilCount() : p.size();
   const vtkIdType n = static_cast<vtkIdType>(end - begin);
@@ -92,6 +93,16 @@ void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std:
   pd->AddArray(ids);
   pd->AddArray(kinds);
   pd->SetActiveVectors("velocity");
+  for (const auto& [name, value] : {std::pair<const char*, double>{"time_s", info.time_s},
+                                    {"smoothing_length_m", info.smoothing_length_m},
+                                    {"spacing_m", info.spacing_m},
+                                    {"dimension", static_cast<double>(info.dimension)}}) {
+    vtkNew<vtkDoubleArray> f;
+    f->SetName(name);
+    f->SetNumberOfTuples(1);
+    f->SetValue(0, value);
+    grid->GetFieldData()->AddArray(f);
+  }
   pd->SetActiveScalars("pressure");
 
   const auto tmp = temporarySibling(path);

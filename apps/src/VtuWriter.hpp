@@ -18,9 +18,17 @@ enum class ParticleSelection { Soil, Boundary };
 // Inline base64 is plain XML and reads everywhere.
 enum class VtuEncoding { InlineBase64, AppendedRaw };
 
+// Run metadata written as field data, so filters and ParaView's spreadsheet see it.
+struct SnapshotInfo {
+  double time_s = 0.0;
+  double smoothing_length_m = 0.0;
+  double spacing_m = 0.0;
+  int dimension = 2;
+};
+
 // Writes the selected particles of `p` with all their fields to `path` (atomically).
 void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std::filesystem::path& path,
-                       VtuEncoding encoding = VtuEncoding::InlineBase64);
+                       const SnapshotInfo& info, VtuEncoding encoding = VtuEncoding::InlineBase64);
 
 class PvdCollection {
  public:

@@ -54,6 +54,13 @@ int main(int argc, char** argv) {
   auto* fos_cmd = addSearch("factor-of-safety", "Strength-reduction factor of safety (c and tan(phi) reduced together)",
                             fos, "factor; default 0.5 to 3, tolerance 0.02");
 
+  AnalyzeOptions an;
+  auto* an_cmd = app.add_subcommand("analyze", "Run the Landslide filters on a finished run (slip surface, "
+                                               "plastic strain grid, deposit, run-out)");
+  an_cmd->add_option("run", an.run, "Directory of a landslide run")->required();
+  an_cmd->add_option("--out", an.out, "Output directory (default RUN/analysis)");
+  an_cmd->add_flag("--force", an.force, "Overwrite an earlier analysis");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +71,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return runCommand(run);
     if (*check_cmd) return checkCommand(check_scene, check_sets);
     if (*lem_cmd) return lemCommand(lem);
+    if (*an_cmd) return analyzeCommand(an);
     if (*cc_cmd) return criticalCohesionCommand(cc);
     if (*fos_cmd) return factorOfSafetyCommand(fos);
   } catch (const std::exception& e) {

@@ -1,0 +1,14 @@
+#pragma once
+// The Landslide filters run headless on a finished run: the SPH->DEM coupling step (slip surface and
+// mobilised mass) and the post-processing users cite (plastic strain grid, deposit, run-out).
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace landslide::app {
+
+// Reads RUN/sph.pvd, applies the filters to the last snapshot (run-out to every snapshot) and writes
+// OUT/slip_surface.vtp, OUT/mobilised_mass.vtp, OUT/plastic_strain.vti, OUT/deposit.vtp and
+// OUT/analysis.json. Returns the analysis; throws std::runtime_error when RUN holds no readable run.
+nlohmann::json analyzeRun(const std::filesystem::path& run, const std::filesystem::path& out);
+
+}  // namespace landslide::app

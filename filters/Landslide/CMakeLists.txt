@@ -1,0 +1,13 @@
+set(classes
+  vtkLandslideDepositGeometry
+  vtkLandslidePlasticStrainField
+  vtkLandslideRunout
+  vtkLandslideSlipSurface)
+set(private_sources
+  LandslideParticleCloud.cxx)
+set(private_headers
+  LandslideParticleCloud.h)
+vtk_module_add_module(Landslide::Filters
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})

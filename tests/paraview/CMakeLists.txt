@@ -1,0 +1,16 @@
+# The ParaView plugin under pvbatch, on a failed run of the reference slope made by a fixture.
+find_program(PVBATCH_EXECUTABLE pvbatch)
+if(NOT PVBATCH_EXECUTABLE OR NOT LANDSLIDE_HAVE_PARAVIEW)
+  message(STATUS "Landslide: pvbatch or the plugin missing, plugin tests skipped")
+  return()
+endif()
+set(run_dir "${CMAKE_CURRENT_BINARY_DIR}/failed_run")
+add_test(NAME paraview.make_failed_run
+  COMMAND landslide run "${PROJECT_SOURCE_DIR}/data/scenes/zienkiewicz_slope.yaml" --out "${run_dir}" --force
+          --quiet --set material.cohesion=2000)
+set_tests_properties(paraview.make_failed_run PROPERTIES FIXTURES_SETUP paraview_run LABELS paraview)
+add_test(NAME paraview.plugin_filters
+  COMMAND "${PVBATCH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/plugin_filters.py"
+          "${LANDSLIDE_PLUGIN_DIR}/LandslideFilters.so" "${run_dir}")
+set_tests_properties(paraview.plugin_filters PROPERTIES FIXTURES_REQUIRED paraview_run LABELS paraview
+  FAIL_REGULAR_EXPRESSION "FAIL ")
