@@ -12,6 +12,7 @@ add_library(landslide_core
   src/SmoothingKernel.cpp
   src/SphEquations.cpp
   src/SphSolver.cpp
+  src/StateGuard.cpp
   src/WallBoundary.cpp
   src/WendlandC2Kernel.cpp
 )

@@ -1,10 +1,14 @@
 #include "Scene.hpp"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
+
+#include <cstdio>
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -18,6 +22,10 @@ SceneError::SceneError(std::vector<std::string> messages)
     : std::runtime_error(messages.empty() ? "invalid scene" : messages.front()), messages_(std::move(messages)) {}
 
 namespace {
+
+// Memory of one particle in a run (fields, neighbour list, the last-good-state copy), measured on the
+// 3D benchmark (about 1 KiB) with a margin.
+constexpr double kBytesPerParticle = 1536.0;
 
 struct Located {
   YAML::Node node;
@@ -150,6 +158,9 @@ std::optional<SceneValue> convert(const KeySpec& k, const Located& at, std::vect
 }  // namespace
 
 Scene Scene::load(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw SceneError({path + ": cannot read the scene file: it is a directory"});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError({path + ": cannot read the scene file (missing or unreadable)"});
   std::ostringstream text;
@@ -256,6 +267,28 @@ Scene Scene::parse(const std::string& yaml_text, const std::string& origin,
       errors.push_back(where("geometry.width") + ": geometry.width = " + std::to_string(width) +
                        " is narrower than twice the neighbour search radius; allowed: a number >= " +
                        std::to_string(2.0 * radius) + " m for this spacing");
+  }
+  // Resource limit: refuse up front a scene that cannot fit in memory, with the estimate.
+  {
+    double area = 0.0;
+    for (std::size_t i = 1; i < surface.size(); ++i)
+      area += (surface[i].first - surface[i - 1].first) *
+              (0.5 * (surface[i].second + surface[i - 1].second) - base);
+    const bool slice = std::get<long>(scene.value("dimension")) == 3;
+    const double layers_z = slice ? std::max(1.0, std::round(scene.number("geometry.width") / dx)) : 1.0;
+    const double nl = static_cast<double>(layers);
+    const double soil = area / (dx * dx) * layers_z;
+    const double wall = ((xmax - xmin) / dx + 2 * nl) * nl * layers_z + 2 * nl * ((ymax - base) / dx + 3) * layers_z;
+    const double bytes = (soil + wall) * kBytesPerParticle;
+    const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
+    if (soil + wall > 2.0e9 || (available > 0 && bytes > 0.8 * available)) {
+      char msg[400];
+      std::snprintf(msg, sizeof msg,
+                    "%s: sph.spacing = %g needs about %.3g particles and %.3g GiB of memory, more than this machine "
+                    "has (%.3g GiB); allowed: a spacing that needs less than 80%% of the memory",
+                    where("sph.spacing").c_str(), dx, soil + wall, bytes / 1073741824.0, available / 1073741824.0);
+      errors.push_back(msg);
+    }
   }
   if (scene.number("output.history_interval") > scene.number("failure.window"))
     errors.push_back(where("output.history_interval") + ": output.history_interval = " +

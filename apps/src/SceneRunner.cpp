@@ -54,8 +54,8 @@ std::string checkOutputDirectory(const fs::path& dir, bool force) {
   }
   fs::path parent = fs::absolute(dir, ec).parent_path();
   while (!parent.empty() && !fs::exists(parent, ec)) parent = parent.parent_path();
-  if (parent.empty() || ::access(parent.c_str(), W_OK) != 0)
-    return "--out " + dir.string() + " cannot be created (" + parent.string() + " is not writable)";
+  if (parent.empty() || !fs::is_directory(parent, ec) || ::access(parent.c_str(), W_OK) != 0)
+    return "--out " + dir.string() + " cannot be created (" + parent.string() + " is not a writable directory)";
   return "";
 }
 
@@ -92,6 +92,11 @@ RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& set
   } catch (const NumericalFailure& e) {
     out.ok = false;
     out.error = e.what();
+    // Never write the corrupted state: go back to the last state that passed the guard and save that.
+    solver.restore(solver.lastGoodState());
+    recorder.snapshot(solver);
+    out.error += "; the last good state (t = " + std::to_string(solver.time()) + " s) is saved as the last snapshot "
+                 "and checkpoint.h5";
   }
   progress.finish();
   recorder.writeHistory();

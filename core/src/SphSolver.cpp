@@ -30,12 +30,34 @@ SphSolver::SphSolver(const SolverSettings& settings)
   walls_ = std::make_unique<WallBoundary>(*kernel_, domain_);
   neighbours_ = std::make_unique<NeighbourList>(domain_, kernel_->supportRadius(), settings_.neighbour_skin * h);
   stage_reference_ = particles_.position;
+  // The first stage holds from construction, so stepping a solver without run() is already consistent.
+  stage_ = settings_.loading.mode == LoadingMode::Dynamic ? Stage::Dynamic : Stage::Gravity;
+  model_->setCohesion(stage_ == Stage::Gravity ? settings_.loading.gravity_cohesion : settings_.material.cohesion);
+
+  // Guard limits from the scene: the soil cannot leave the box its walls and a generous heave allow.
+  GuardLimits g;
+  const double support = kernel_->supportRadius();
+  double ymax = settings_.geometry.base;
+  for (const auto& pt : settings_.geometry.surface) ymax = std::max(ymax, pt.second);
+  const double H = ymax - settings_.geometry.base;
+  g.lower = Vec3(settings_.geometry.xMin() - 2.0 * support, settings_.geometry.base - 2.0 * support, 0.0);
+  g.upper = Vec3(settings_.geometry.xMax() + 2.0 * support, ymax + H + 2.0 * support, 0.0);
+  g.reference_density = settings_.material.density;
+  g.max_speed = 0.5 * settings_.material.pWaveSpeed();
+  g.min_time_step = 1e-3 * settings_.time.cfl * h / settings_.material.pWaveSpeed();
+  guard_ = std::make_unique<StateGuard>(g);
 }
 
 double SphSolver::timeStep() const {
+  // The signal speed uses velocities relative to the mean motion, so a uniformly moving body takes the
+  // same steps as one at rest (Galilean invariance); the mean would cancel in every pair term anyway.
+  const std::size_t n = particles_.soilCount();
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t a = 0; a < n; ++a) mean += particles_.velocity[a];
+  if (n > 0) mean /= static_cast<double>(n);
   double vmax2 = 0.0, amax2 = 0.0;
-  for (std::size_t a = 0; a < particles_.soilCount(); ++a) {
-    vmax2 = std::max(vmax2, particles_.velocity[a].squaredNorm());
+  for (std::size_t a = 0; a < n; ++a) {
+    vmax2 = std::max(vmax2, (particles_.velocity[a] - mean).squaredNorm());
     amax2 = std::max(amax2, particles_.acceleration[a].squaredNorm());
   }
   const double h = kernel_->smoothingLength();
@@ -69,6 +91,7 @@ void SphSolver::step() {
   updateStress(dt);
   time_ += dt;
   ++steps_;
+  guard_->check(particles_, steps_, time_, dt);
 }
 
 void SphSolver::applyBodyForces() {
@@ -102,19 +125,7 @@ void SphSolver::updateStress(double dt) {
   });
 }
 
-void SphSolver::checkFinite() const {
-  for (std::size_t a = 0; a < particles_.soilCount(); ++a) {
-    const bool ok = particles_.position[a].allFinite() && particles_.velocity[a].allFinite() &&
-                    particles_.stress[a].allFinite() && std::isfinite(particles_.density[a]) &&
-                    particles_.density[a] > 0.0;
-    if (!ok) {
-      std::ostringstream msg;
-      msg << "non-finite or non-positive state at particle " << particles_.id[a] << " (position "
-          << particles_.position[a].transpose() << ") at step " << steps_ << ", t = " << time_ << " s";
-      throw NumericalFailure(msg.str());
-    }
-  }
-}
+void SphSolver::keepGoodState() { last_good_ = state(); }
 
 // --- stages and measurements ----------------------------------------------------------------
 HistoryRecord SphSolver::measure() const {
@@ -204,6 +215,7 @@ void SphSolver::run(SolverObserver& observer) {
     next_history_ = time_ + T.history_interval;
     next_output_ = time_ + T.output_interval;
     started_ = true;
+    keepGoodState();
     observer.snapshot(*this);
     observer.history(measure());
   } else if (stage_complete_) {
@@ -215,7 +227,7 @@ void SphSolver::run(SolverObserver& observer) {
   while (!finished_ && time_ < T.end) {
     step();
     if (time_ + 1e-12 >= next_history_ || time_ >= T.end) {
-      checkFinite();
+      keepGoodState();
       next_history_ += T.history_interval;
       HistoryRecord r = measure();
       const bool done = stageFinished(r);
@@ -239,7 +251,6 @@ void SphSolver::run(SolverObserver& observer) {
   }
   if (stage_ == Stage::Failure && !detector_.decision().decided)
     detector_.decideNow(time_, measure().stage_displacement);
-  checkFinite();
   observer.snapshot(*this);
   wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -319,6 +330,7 @@ void SphSolver::restore(const SolverState& s) {
   detector_.restore(s.detector_start, s.detector_times, s.detector_speeds, s.detector_displacements,
                     s.detector_critical_seen);
   started_ = true;
+  last_good_ = s;
 }
 
 }  // namespace landslide

@@ -88,6 +88,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"wrong_choice", replace(kGood, "dimension: 2", "dimension: 4"), "",
                 {"dimension", "'4'", ":1", "one of: 2, 3"}},
         BadCase{"unknown_kernel", kGood, "--set sph.kernel=gaussian", {"sph.kernel", "wendland_c2"}},
+        BadCase{"cfl_above_limit", kGood, "--set time.cfl=1.5", {"time.cfl", "'1.5'", "(0, 1]"}},
         BadCase{"slice_too_thin", kGood, "--set dimension=3 --set geometry.width=1",
                 {"geometry.width", "narrower than twice"}}),
     [](const auto& info) { return info.param.name; });
@@ -112,6 +113,25 @@ TEST(BadInputFiles, ExistingOutputDirectoryIsNotTouchedWithoutForce) {
   EXPECT_NE(r.err.find("already exists"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
   EXPECT_EQ(readAll(out / "summary.json"), "{\"earlier\": true}\n");
+}
+
+TEST(BadInputFiles, OutputDirectoryThatCannotBeCreated) {
+  // Below a regular file (root may write anywhere, so permissions alone cannot make this case).
+  const fs::path dir = freshScratch("outfile");
+  std::ofstream(dir / "plain") << "x\n";
+  const auto r = runLandslide("run " + std::string(LANDSLIDE_SOURCE_DIR) + "/data/scenes/zienkiewicz_slope.yaml --out " +
+                                  (dir / "plain" / "run").string(),
+                              dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot be created"), std::string::npos) << r.err;
+  EXPECT_EQ(readAll(dir / "plain"), "x\n");
+}
+
+TEST(BadInputFiles, SceneThatIsADirectoryOrUnreadable) {
+  const fs::path dir = freshScratch("scenedir");
+  const auto r = runLandslide("check " + dir.string(), dir);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("cannot read"), std::string::npos) << r.err;
 }
 
 TEST(BadInputFiles, UnknownOptionExits2) {

@@ -1,11 +1,14 @@
 # The command line as users drive it: end-to-end runs and bad-input handling.
 add_executable(cli_tests
+  AnalyzeTest.cpp
   BadInputTest.cpp
   DefaultSceneTest.cpp
   LemCommandTest.cpp
+  NumericalFailureTest.cpp
   RestartTest.cpp
   StrengthSearchTest.cpp
   SceneDocsTest.cpp
+  SceneFuzzTest.cpp
 )
 target_compile_definitions(cli_tests PRIVATE
   LANDSLIDE_EXE="$<TARGET_FILE:landslide>"

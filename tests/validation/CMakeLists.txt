@@ -2,6 +2,7 @@
 add_executable(validation_tests
   ElasticWaveTest.cpp
   GeostaticTest.cpp
+  NumericalStabilityTest.cpp
   SlopeStabilityTest.cpp
   SliceCriticalCohesionTest.cpp
 )

@@ -17,6 +17,7 @@
 #include "landslide/SmoothingKernel.hpp"
 #include "landslide/SolverState.hpp"
 #include "landslide/SphEquations.hpp"
+#include "landslide/StateGuard.hpp"
 #include "landslide/WallBoundary.hpp"
 
 namespace landslide {
@@ -131,6 +132,11 @@ class SphSolver {
   std::optional<double> equilibriumTime() const { return equilibrium_time_; }
   double wallSeconds() const { return wall_seconds_; }
   HistoryRecord measure() const;
+  // The state at the last history sample that passed the guard: what a failed run saves.
+  const SolverState& lastGoodState() const { return last_good_; }
+  const StateGuard& guard() const { return *guard_; }
+  // Replaces the guard's limits (the defaults come from the scene's geometry and material).
+  void setGuardLimits(const GuardLimits& limits) { guard_ = std::make_unique<StateGuard>(limits); }
 
  private:
   void beginStage(Stage s, SolverObserver& observer);
@@ -138,7 +144,7 @@ class SphSolver {
   void kick(double dt);
   void drift(double dt);
   void updateStress(double dt);
-  void checkFinite() const;
+  void keepGoodState();
   bool stageFinished(const HistoryRecord& r);
   void completeStage(SolverObserver& observer);
 
@@ -150,6 +156,8 @@ class SphSolver {
   std::unique_ptr<SphEquations> equations_;
   std::unique_ptr<WallBoundary> walls_;
   std::unique_ptr<NeighbourList> neighbours_;
+  std::unique_ptr<StateGuard> guard_;
+  SolverState last_good_;
   FailureDetector detector_;
   std::vector<Vec3> stage_reference_;
   Stage stage_ = Stage::Gravity;
