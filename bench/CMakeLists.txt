@@ -1,3 +1,7 @@
 # Benchmarks: built with the project, run by hand, never registered as tests.
 add_executable(bench_sph_throughput SphThroughput.cpp)
 target_link_libraries(bench_sph_throughput PRIVATE Landslide::core)
+
+add_executable(bench_scene_fuzz SceneFuzz.cpp)
+target_compile_definitions(bench_scene_fuzz PRIVATE LANDSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_scene_fuzz PRIVATE landslide_app)

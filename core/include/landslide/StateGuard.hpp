@@ -12,7 +12,8 @@ namespace landslide {
 
 struct GuardLimits {
   Vec3 lower = Vec3::Constant(-1e30), upper = Vec3::Constant(1e30);  // the domain box (x, y; z unchecked)
-  double min_density_ratio = 0.5, max_density_ratio = 2.0;           // rho / rho0
+  // rho / rho0: wide, since detached particles of a failing slope legitimately spread (c = 1.5 kPa reached 0.5).
+  double min_density_ratio = 0.2, max_density_ratio = 5.0;
   double max_speed = 1e30;                                           // m/s
   double min_time_step = 0.0;                                        // s
   double reference_density = 1.0;
