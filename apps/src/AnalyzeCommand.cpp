@@ -15,10 +15,7 @@ int analyzeCommand(const AnalyzeOptions& o) {
     return kExitBadInput;
   }
   const fs::path out = o.out.empty() ? run / "analysis" : fs::path(o.out);
-  if (const std::string problem = checkOutputDirectory(out, o.force); !problem.empty()) {
-    std::cerr << "error: " << problem << "\nlandslide: nothing was written\n";
-    return kExitBadInput;
-  }
+  if (refuseOutputDirectory(out, o.force)) return kExitBadInput;
   try {
     const auto a = analyzeRun(run, out);
     const auto& s = a["slip_surface"];

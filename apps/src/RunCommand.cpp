@@ -42,10 +42,7 @@ int runCommand(const RunOptions& o) {
     return kExitBadInput;
   }
   const fs::path dir = o.out;
-  if (const std::string problem = checkOutputDirectory(dir, o.force); !problem.empty()) {
-    std::cerr << "error: " << problem << "\nlandslide: nothing was written\n";
-    return kExitBadInput;
-  }
+  if (refuseOutputDirectory(dir, o.force)) return kExitBadInput;
   if (o.threads > 0) omp_set_num_threads(o.threads);
 
   RunOutcome r;

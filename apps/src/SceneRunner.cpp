@@ -59,6 +59,13 @@ std::string checkOutputDirectory(const fs::path& dir, bool force) {
   return "";
 }
 
+bool refuseOutputDirectory(const fs::path& dir, bool force) {
+  const std::string problem = checkOutputDirectory(dir, force);
+  if (problem.empty()) return false;
+  std::cerr << "error: " << problem << "\nlandslide: nothing was written\n";
+  return true;
+}
+
 RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::string>& sets) {
   io::Checkpoint c = io::readCheckpoint(checkpoint);
   return {Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.state)};

@@ -31,6 +31,8 @@ RunOutcome runScene(const Scene& scene, const std::filesystem::path& dir, const 
 // Refuses an output directory that exists (unless forced) or cannot be created; touches nothing.
 // Returns the problem, or an empty string.
 std::string checkOutputDirectory(const std::filesystem::path& dir, bool force);
+// checkOutputDirectory for a command: prints the problem and "nothing was written"; true when refused.
+bool refuseOutputDirectory(const std::filesystem::path& dir, bool force);
 
 // Reads a checkpoint and resolves its scene with `sets` applied; throws SceneError or CheckpointError.
 struct RestartInput {

@@ -45,10 +45,7 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
     return kExitBadInput;
   }
   const fs::path dir = o.out;
-  if (const std::string problem = checkOutputDirectory(dir, o.force); !problem.empty()) {
-    std::cerr << "error: " << problem << "\nlandslide: nothing was written\n";
-    return kExitBadInput;
-  }
+  if (refuseOutputDirectory(dir, o.force)) return kExitBadInput;
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(dir);
