@@ -93,13 +93,4 @@ void discretise(const SlopeGeometry& g, const Discretisation& d, Domain& domain,
   }
 }
 
-std::pair<std::size_t, std::size_t> estimateParticleCounts(const SlopeGeometry& g, const Discretisation& d,
-                                                            int dimension) {
-  std::size_t soil = 0, wall = 0;
-  forEachSite(g, d, dimension, sliceLayers(g, d, dimension), [&](ParticleKind k, const Vec3&, const Vec3&) {
-    (k == ParticleKind::Soil ? soil : wall)++;
-  });
-  return {soil, wall};
-}
-
 }  // namespace landslide

@@ -118,7 +118,7 @@ TEST(SlipSurface, CircularBandGivesBackItsCircle) {
     for (double y = 0.5 * kDx; y < slopeTop(x); y += kDx)
       if (dist(x, y) < 0 && x > a[0] && x < b[0]) expected += kDx * kDx;
   EXPECT_NEAR(fieldOf(s, "mobilised_volume_m3") / expected, 1.0, 0.05);
-  EXPECT_EQ(f->GetOutput(1)->GetNumberOfPoints() * kDx * kDx, fieldOf(s, "mobilised_volume_m3"));
+  EXPECT_NEAR(f->GetOutput(1)->GetNumberOfPoints() * kDx * kDx, fieldOf(s, "mobilised_volume_m3"), 1e-9);
 }
 
 TEST(SlipSurface, PlanarBandGivesBackItsPlane) {

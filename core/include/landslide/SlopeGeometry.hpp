@@ -33,8 +33,4 @@ struct Discretisation {
 // spacings; the width used is returned through `domain.width`.
 void discretise(const SlopeGeometry& g, const Discretisation& d, Domain& domain, ParticleSet& particles);
 
-// Particle counts a discretisation would produce, without allocating them (for up-front checks).
-std::pair<std::size_t, std::size_t> estimateParticleCounts(const SlopeGeometry& g, const Discretisation& d,
-                                                            int dimension);
-
 }  // namespace landslide
