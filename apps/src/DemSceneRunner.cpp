@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -17,6 +18,7 @@
 #include "DemVtuWriter.hpp"
 #include "MeshFile.hpp"
 #include "landslide/dem/ContactGeometry.hpp"
+#include "landslide/io/DemCheckpoint.hpp"
 
 namespace fs = std::filesystem;
 
@@ -84,48 +86,56 @@ double maxTop(const DemParticles& p) {
   return h;
 }
 
+// Snapshots (VTU + PVD), history rows and checkpoints of a DEM run. Every snapshot writes
+// checkpoint.h5 beside it, so the last snapshot and the checkpoint are always the same good state.
 class DemRecorder {
  public:
-  DemRecorder(fs::path dir, const DemScene& ds, VtuEncoding encoding, bool quiet)
-      : dir_(std::move(dir)), ds_(ds), encoding_(encoding), quiet_(quiet), pvd_(dir_ / "dem.pvd"),
-        shapes_pvd_(dir_ / "dem_shapes.pvd") {
+  DemRecorder(fs::path dir, const DemScene& ds, VtuEncoding encoding, bool quiet, std::string scene_yaml,
+              dem::DemRunProgress& progress)
+      : dir_(std::move(dir)), ds_(ds), encoding_(encoding), quiet_(quiet), scene_yaml_(std::move(scene_yaml)),
+        progress_(progress), pvd_(dir_ / "dem.pvd"), shapes_pvd_(dir_ / "dem_shapes.pvd") {
     fs::create_directories(dir_ / "dem");
     if (ds.write_shapes) fs::create_directories(dir_ / "dem_shapes");
   }
 
-  void afterStep(const DemSolver& s, const std::string& phase) {
-    if (s.time() + 1e-12 >= next_history_) {
-      history_ << s.time() << "," << phase << "," << s.kineticEnergy() << "," << meanSpeed(s) << ","
+  void afterStep(const DemSolver& s) {
+    if (s.time() + 1e-12 >= progress_.next_history) {
+      history_ << s.time() << "," << progress_.phase << "," << s.kineticEnergy() << "," << meanSpeed(s) << ","
                << depositFront(s.particles(), ds_.particles.diameter).x << "," << maxTop(s.particles()) << ","
                << s.diagnostics().pair_contacts << "," << s.diagnostics().wall_contacts << ","
                << s.diagnostics().max_overlap_ratio << "\n";
-      next_history_ += ds_.history_interval;
+      progress_.next_history += ds_.history_interval;
     }
-    if (s.time() + 1e-12 >= next_output_) {
+    if (s.time() + 1e-12 >= progress_.next_output) {
+      // Advanced first: the checkpoint written with the snapshot must not ask for it again.
+      progress_.next_output += ds_.output_interval;
       snapshot(s);
-      next_output_ += ds_.output_interval;
     }
     const auto now = std::chrono::steady_clock::now();
     if (!quiet_ && std::chrono::duration<double>(now - last_report_).count() > 5.0) {
       last_report_ = now;
-      std::cerr << "landslide: DEM " << phase << " t = " << s.time() << " s, mean kinetic energy "
+      std::cerr << "landslide: DEM " << progress_.phase << " t = " << s.time() << " s, mean kinetic energy "
                 << s.meanKineticEnergy() << " J/particle, " << s.diagnostics().pair_contacts << " contacts\n";
     }
   }
 
-  void snapshot(const DemSolver& s) { snapshotOf(s.particles(), s.time()); }
-  void snapshotOf(const DemParticles& p, double t) {
+  void snapshot(const DemSolver& s) {
     char name[32];
     std::snprintf(name, sizeof name, "%06zu.vtu", count_);
-    writeDemParticlesVtu(p, dir_ / "dem" / name, t, encoding_);
-    pvd_.add(t, std::string("dem/") + name);
+    writeDemParticlesVtu(s.particles(), dir_ / "dem" / name, s.time(), encoding_);
+    pvd_.add(s.time(), std::string("dem/") + name);
     if (ds_.write_shapes) {
-      writeDemShapesVtu(p, dir_ / "dem_shapes" / name, t, encoding_);
-      shapes_pvd_.add(t, std::string("dem_shapes/") + name);
+      writeDemShapesVtu(s.particles(), dir_ / "dem_shapes" / name, s.time(), encoding_);
+      shapes_pvd_.add(s.time(), std::string("dem_shapes/") + name);
     }
     ++count_;
-    last_good_ = p;
-    last_good_time_ = t;
+    io::DemCheckpoint c;
+    c.state = s.state();
+    c.state.progress = progress_;
+    c.scene_yaml = scene_yaml_;
+    c.software_version = versionString();
+    io::writeDemCheckpoint(dir_ / "checkpoint.h5", c);
+    last_good_ = std::move(c.state);
   }
   void writeHistory() const {
     writeFileAtomically(dir_ / "history.csv",
@@ -133,8 +143,8 @@ class DemRecorder {
                         "max_overlap_ratio\n" + history_.str());
   }
   std::size_t count() const { return count_; }
-  const DemParticles& lastGood() const { return last_good_; }
-  double lastGoodTime() const { return last_good_time_; }
+  // The state of the last snapshot and checkpoint (empty before the first).
+  const std::optional<dem::DemState>& lastGood() const { return last_good_; }
 
  private:
   static double meanSpeed(const DemSolver& s) {
@@ -146,31 +156,34 @@ class DemRecorder {
   const DemScene& ds_;
   VtuEncoding encoding_;
   bool quiet_;
+  std::string scene_yaml_;
+  dem::DemRunProgress& progress_;
   PvdCollection pvd_, shapes_pvd_;
   std::ostringstream history_;
-  double next_history_ = 0.0, next_output_ = 0.0;
   std::size_t count_ = 0;
-  DemParticles last_good_;
-  double last_good_time_ = 0.0;
+  std::optional<dem::DemState> last_good_;
   std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
 };
 
 void clearPreviousDemRun(const fs::path& dir) {
   std::error_code ec;
-  for (const char* f : {"dem.pvd", "dem_shapes.pvd", "history.csv", "summary.json", "scene.yaml"}) fs::remove(dir / f, ec);
+  for (const char* f : {"dem.pvd", "dem_shapes.pvd", "history.csv", "summary.json", "scene.yaml", "checkpoint.h5"})
+    fs::remove(dir / f, ec);
   fs::remove_all(dir / "dem", ec);
   fs::remove_all(dir / "dem_shapes", ec);
 }
 
-}  // namespace
+Vec3 inclineNormal(const DemScene& ds) {
+  const double th = ds.incline_angle_deg * M_PI / 180.0;
+  return {std::sin(th), std::cos(th), 0.0};
+}
 
-RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
-  const DemScene ds = demSceneFrom(scene, setup.scene_file);
+// The grains and walls of a scene at its start.
+DemSolver buildSolver(const DemScene& ds) {
   std::mt19937 rng(ds.seed);
   DemParticles particles;
   const double L0 = ds.column_width, H0 = ds.column_height, W = ds.slice_thickness;
-  const double th = ds.incline_angle_deg * M_PI / 180.0;
-  const Vec3 incline_normal(std::sin(th), std::cos(th), 0.0), downhill(std::cos(th), -std::sin(th), 0.0);
+  const Vec3 incline_normal = inclineNormal(ds);
   if (ds.setup == "incline") {
     dem::ParticleDistribution one = ds.particles;
     one.size_spread = 0.0;
@@ -196,18 +209,63 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
     if (ds.setup == "column_collapse") solver.addPlane({"end", Vec3(ds.floor_length, 0, 0), -Vec3::UnitX(), true});
   }
   if (!ds.mesh.empty()) solver.addMesh({"mesh", readMeshFile(ds.mesh), true});
+  return solver;
+}
+
+// The resolved scene as a checkpoint keeps it: a relative walls.mesh made absolute, so a restart
+// finds the mesh wherever the checkpoint is.
+std::string checkpointSceneYaml(const Scene& scene, const DemScene& ds) {
+  if (ds.mesh.empty() || fs::path(std::get<std::string>(scene.value("walls.mesh"))).is_absolute())
+    return scene.toYaml();
+  std::string quoted = "\"";
+  for (const char c : fs::absolute(ds.mesh).string()) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  quoted += '"';
+  return Scene::parse(scene.toYaml(), "resolved scene", {"walls.mesh=" + quoted}).toYaml();
+}
+
+}  // namespace
+
+RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
+  const DemScene ds = demSceneFrom(scene, setup.scene_file);
+  DemSolver solver = buildSolver(ds);
+  const double L0 = ds.column_width, H0 = ds.column_height, W = ds.slice_thickness;
+  const double th = ds.incline_angle_deg * M_PI / 180.0;
+  const Vec3 downhill(std::cos(th), -std::sin(th), 0.0);
+  dem::DemRunProgress progress;
+  if (setup.dem_restart) {
+    solver.restore(*setup.dem_restart);  // throws std::invalid_argument before anything is written
+    progress = setup.dem_restart->progress;
+    const std::vector<std::string> phases = ds.setup == "incline"   ? std::vector<std::string>{"incline", "done"}
+                                            : ds.setup == "packing" ? std::vector<std::string>{"settle", "done"}
+                                                                    : std::vector<std::string>{"settle", "runout", "done"};
+    if (std::find(phases.begin(), phases.end(), progress.phase) == phases.end())
+      throw std::invalid_argument("the checkpoint's phase '" + progress.phase + "' is not one of dem.setup '" +
+                                  ds.setup + "'");
+  } else {
+    progress.phase = ds.setup == "incline" ? "incline" : "settle";
+    progress.next_output = ds.output_interval;  // the first snapshot is the start itself
+    progress.incline_start = solver.particles().position[0];
+  }
 
   if (!setup.quiet)
     std::cerr << "landslide " << versionString() << ": DEM " << ds.setup << ", " << solver.particles().size()
               << (ds.particles.spheres ? " spheres" : " super-quadrics") << ", " << omp_get_max_threads()
-              << " threads, dt = " << solver.timeStep() << " s\n";
+              << " threads, dt = " << solver.timeStep() << " s"
+              << (setup.dem_restart ? ", restarted at t = " + std::to_string(solver.time()) + " s in phase '" +
+                                          progress.phase + "'"
+                                    : "")
+              << "\n";
+  const std::string checkpoint_yaml = checkpointSceneYaml(scene, ds);
   if (fs::exists(dir)) clearPreviousDemRun(dir);
   fs::create_directories(dir);
   writeFileAtomically(dir / "scene.yaml", scene.toYaml());
   const VtuEncoding encoding = std::get<std::string>(scene.value("output.vtu_encoding")) == "appended_raw"
                                    ? VtuEncoding::AppendedRaw
                                    : VtuEncoding::InlineBase64;
-  DemRecorder recorder(dir, ds, encoding, setup.quiet);
+  DemRecorder recorder(dir, ds, encoding, setup.quiet, checkpoint_yaml, progress);
 
   RunOutcome out;
   out.ok = true;
@@ -221,50 +279,33 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
                             {"time_step_s", solver.timeStep()},
                             {"collision_time_s", solver.collisionTime()},
                             {"normal_stiffness_N_m", ds.settings.contact.normal_stiffness}};
+  if (setup.dem_restart)
+    summary["restarted_from"] = {{"file", setup.restart_file}, {"time_s", setup.dem_restart->time},
+                                 {"phase", setup.dem_restart->progress.phase}};
   const auto wall0 = std::chrono::steady_clock::now();
+  const std::uint64_t first_step = solver.stepCount();
   std::uint64_t particle_steps = 0;
-  double release_time = 0.0, initial_height = 0.0;
-  bool settled = false, rested = false;
-  auto stepper = [&](const std::string& phase) {
-    return [&recorder, &particle_steps, phase](const DemSolver& s) {
-      particle_steps += s.particles().size();
-      recorder.afterStep(s, phase);
-    };
+  auto after_step = [&](const DemSolver& s) {
+    particle_steps += s.particles().size();
+    recorder.afterStep(s);
   };
   try {
     recorder.snapshot(solver);
-    if (ds.setup == "incline") {
-      const Vec3 x0 = solver.particles().position[0];
+    // The phases of a set-up, in order; a restart enters at the checkpoint's phase.
+    if (progress.phase == "incline") {
+      const Vec3 x0 = progress.incline_start;
       const double end = std::min(ds.end_time, 1e30);
-      auto cb = stepper("incline");
       while (solver.time() < end && (solver.particles().position[0] - x0).dot(downhill) < ds.incline_length) {
         solver.step();
-        cb(solver);
+        after_step(solver);
       }
-      const double t = solver.time(), s = (solver.particles().position[0] - x0).dot(downhill);
-      const double g = ds.gravity, mu = ds.settings.wall_friction;
-      const bool rolls = std::tan(th) < 3.5 * mu;
-      summary["incline"] = {{"angle_deg", ds.incline_angle_deg},
-                            {"travel_m", s},
-                            {"time_s", t},
-                            {"mean_acceleration_m_s2", 2.0 * s / (t * t)},
-                            {"sphere_rolling_acceleration_m_s2", 5.0 / 7.0 * g * std::sin(th)},
-                            {"sphere_sliding_acceleration_m_s2", g * (std::sin(th) - mu * std::cos(th))},
-                            {"sphere_expected_regime", rolls ? "rolling" : "sliding"}};
-    } else {
-      settled = solver.runUntilRest(ds.settle_time, stepper("settle"));
-      summary["settle"] = {{"rest_reached", settled}, {"time_s", solver.time()}};
-      if (ds.setup == "packing") {
-        const auto& p = solver.particles();
-        const double bed = maxTop(p);
-        // Solid fraction of the bed's middle, away from the floor and the free surface.
-        const double lo = 0.2 * bed, hi = 0.8 * bed;
-        double vol = 0.0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-          if (p.position[i].y() > lo && p.position[i].y() < hi) vol += p.shape[i].volume();
-        summary["packing"] = {{"bed_height_m", bed}, {"solid_fraction", vol / (L0 * (hi - lo) * W)},
-                              {"particles", p.size()}};
-      } else {
+      // Stopped by time.end short of the length: a restart with a later end goes on.
+      if ((solver.particles().position[0] - x0).dot(downhill) >= ds.incline_length) progress.phase = "done";
+    }
+    if (progress.phase == "settle") {
+      progress.settle_rest_reached = solver.continueUntilRest(ds.settle_time, after_step);
+      progress.settle_end_time = solver.time();
+      if (ds.setup == "column_collapse") {
         // Trim the column to H0 and release it.
         DemParticles& p = solver.mutableParticles();
         std::vector<bool> keep(p.size());
@@ -276,21 +317,30 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
           p.angular_velocity[i].setZero();
           p.initial_position[i] = p.position[i];
         }
-        initial_height = maxTop(p);
-        release_time = solver.time();
+        progress.initial_height = maxTop(p);
+        progress.release_time = solver.time();
         solver.setPlaneActive("gate", false);
+        progress.phase = "runout";
         recorder.snapshot(solver);
-        rested = solver.runUntilRest(std::max(0.0, ds.end_time - solver.time()), stepper("runout"));
+      } else {
+        progress.phase = "done";
       }
+    }
+    if (progress.phase == "runout") {
+      progress.runout_rest_reached = solver.continueUntilRest(std::max(progress.release_time, ds.end_time), after_step);
+      // Stopped by time.end before rest: a restart with a later end goes on.
+      if (progress.runout_rest_reached) progress.phase = "done";
     }
     recorder.snapshot(solver);
   } catch (const NumericalFailure& e) {
     out.ok = false;
-    out.error = std::string(e.what()) + "; the last good state (t = " + std::to_string(recorder.lastGoodTime()) +
-                " s) is the last snapshot";
-    try {
-      recorder.snapshotOf(recorder.lastGood(), recorder.lastGoodTime());
-    } catch (const std::exception&) {
+    out.error = e.what();
+    // Never keep the corrupted state: the summary reports the last snapshot's, which checkpoint.h5 holds.
+    if (recorder.lastGood()) {
+      solver.restore(*recorder.lastGood());
+      progress = recorder.lastGood()->progress;
+      out.error += "; the last good state (t = " + std::to_string(solver.time()) +
+                   " s) is the last snapshot and checkpoint.h5";
     }
   } catch (const std::runtime_error& e) {  // output could not be written (disk full, permissions)
     out.ok = false;
@@ -301,23 +351,50 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   const auto& p = solver.particles();
   summary["status"] = out.ok ? "completed" : failure_status;
   summary["particles"] = {{"count", p.size()}, {"shape", ds.particles.spheres ? "sphere" : "superquadric"}};
-  summary["steps"] = solver.stepCount();
+  summary["steps"] = solver.stepCount() - first_step;
   summary["simulated_time_s"] = solver.time();
   summary["wall_time_s"] = wall;
   summary["particle_steps_per_second"] = wall > 0 ? particle_steps / wall : 0.0;
   summary["snapshots"] = recorder.count();
+  summary["checkpoint"] = (dir / "checkpoint.h5").string();
+  if (ds.setup == "incline" && out.ok) {
+    const double t = solver.time(), s = (p.position[0] - progress.incline_start).dot(downhill);
+    const double g = ds.gravity, mu = ds.settings.wall_friction;
+    const bool rolls = std::tan(th) < 3.5 * mu;
+    summary["incline"] = {{"angle_deg", ds.incline_angle_deg},
+                          {"travel_m", s},
+                          {"time_s", t},
+                          {"mean_acceleration_m_s2", 2.0 * s / (t * t)},
+                          {"sphere_rolling_acceleration_m_s2", 5.0 / 7.0 * g * std::sin(th)},
+                          {"sphere_sliding_acceleration_m_s2", g * (std::sin(th) - mu * std::cos(th))},
+                          {"sphere_expected_regime", rolls ? "rolling" : "sliding"}};
+  }
+  if (ds.setup != "incline" && progress.phase != "settle")
+    summary["settle"] = {{"rest_reached", progress.settle_rest_reached}, {"time_s", progress.settle_end_time}};
+  if (ds.setup == "packing" && out.ok) {
+    const double bed = maxTop(p);
+    // Solid fraction of the bed's middle, away from the floor and the free surface.
+    const double lo = 0.2 * bed, hi = 0.8 * bed;
+    double vol = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.position[i].y() > lo && p.position[i].y() < hi) vol += p.shape[i].volume();
+    summary["packing"] = {{"bed_height_m", bed}, {"solid_fraction", vol / (L0 * (hi - lo) * W)},
+                          {"particles", p.size()}};
+  }
   if (ds.setup == "column_collapse" && out.ok) {
     const Front f = depositFront(p, ds.particles.diameter);
-    const double a = initial_height / L0;
+    const double a = progress.initial_height / L0;
     summary["runout"] = {{"initial_length_m", L0}, {"final_length_m", f.x}, {"normalised", (f.x - L0) / L0}};
     summary["deposit"] = {{"final_height_m", maxTop(p)},
-                          {"initial_height_m", initial_height},
+                          {"initial_height_m", progress.initial_height},
                           {"aspect_ratio", a},
                           {"detached_particles", f.detached}};
     const double laj = lajeunesseRunout(a);
     summary["references"] = {{"lube_2005_normalised_runout", lubeRunout(a)},
                              {"lajeunesse_2005_normalised_runout", std::isnan(laj) ? nlohmann::json(nullptr) : nlohmann::json(laj)}};
-    summary["release"] = {{"time_s", release_time}, {"rest_reached", rested}, {"duration_s", solver.time() - release_time}};
+    summary["release"] = {{"time_s", progress.release_time},
+                          {"rest_reached", progress.runout_rest_reached},
+                          {"duration_s", solver.time() - progress.release_time}};
     if (f.x >= ds.floor_length - ds.particles.diameter)
       summary["warning"] = "the deposit reached the end wall; lengthen column.floor_length";
   }

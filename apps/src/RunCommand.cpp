@@ -30,8 +30,10 @@ int runCommand(const RunOptions& o) {
       RestartInput in = loadRestart(o.restart, o.sets);
       scene = std::move(in.scene);
       setup.restart = std::move(in.state);
+      setup.dem_restart = std::move(in.dem_state);
       setup.restart_file = o.restart;
       setup.scene_file = o.restart;
+      if (isDemScene(*scene)) preflightDemScene(*scene, o.restart);
     } else {
       scene = Scene::load(o.scene, o.sets);
       setup.scene_file = o.scene;
@@ -78,10 +80,9 @@ int runCommand(const RunOptions& o) {
   std::cout << "Results: " << fs::absolute(dir).string() << "\n"
             << "  summary:  " << (dir / "summary.json").string() << "\n"
             << "  history:  " << (dir / "history.csv").string() << "\n"
-            << (summary.value("solver", "sph") == "dem"
-                    ? "  open in ParaView:  paraview " + (dir / "dem.pvd").string() + "\n"
-                    : "  restart:  landslide run --restart " + (dir / "checkpoint.h5").string() + " --out DIR2\n" +
-                          "  open in ParaView:  paraview " + (dir / "sph.pvd").string() + "\n");
+            << "  restart:  landslide run --restart " << (dir / "checkpoint.h5").string() << " --out DIR2\n"
+            << "  open in ParaView:  paraview "
+            << (dir / (summary.value("solver", "sph") == "dem" ? "dem.pvd" : "sph.pvd")).string() << "\n";
   return kExitOk;
 }
 

@@ -14,6 +14,7 @@
 #include "RunRecorder.hpp"
 #include "landslide/SphSolver.hpp"
 #include "landslide/io/Checkpoint.hpp"
+#include "landslide/io/DemCheckpoint.hpp"
 
 namespace fs = std::filesystem;
 
@@ -69,8 +70,18 @@ bool refuseOutputDirectory(const fs::path& dir, bool force) {
 }
 
 RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::string>& sets) {
+  if (io::checkpointKind(checkpoint) == io::CheckpointKind::Dem) {
+    io::DemCheckpoint c = io::readDemCheckpoint(checkpoint);
+    RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::nullopt, std::move(c.state)};
+    if (!isDemScene(in.scene))
+      throw io::CheckpointError(checkpoint + ": a DEM checkpoint, but the scene (with --set) is not solver: dem");
+    return in;
+  }
   io::Checkpoint c = io::readCheckpoint(checkpoint);
-  return {Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.state)};
+  RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.state), std::nullopt};
+  if (isDemScene(in.scene))
+    throw io::CheckpointError(checkpoint + ": an SPH checkpoint, but the scene (with --set) is solver: dem");
+  return in;
 }
 
 RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& setup) {

@@ -8,6 +8,7 @@
 
 #include "Scene.hpp"
 #include "landslide/SolverState.hpp"
+#include "landslide/dem/DemState.hpp"
 
 namespace landslide::app {
 
@@ -16,6 +17,7 @@ struct RunSetup {
   std::optional<SolverState> restart;   // continue from this state instead of starting at rest
   std::string restart_file;
   bool quiet = false;
+  std::optional<dem::DemState> dem_restart;  // the same for a DEM scene
 };
 
 struct RunOutcome {
@@ -34,10 +36,12 @@ std::string checkOutputDirectory(const std::filesystem::path& dir, bool force);
 // checkOutputDirectory for a command: prints the problem and "nothing was written"; true when refused.
 bool refuseOutputDirectory(const std::filesystem::path& dir, bool force);
 
-// Reads a checkpoint and resolves its scene with `sets` applied; throws SceneError or CheckpointError.
+// Reads a checkpoint (SPH or DEM) and resolves its scene with `sets` applied; throws SceneError or
+// CheckpointError (also when `sets` turn the scene into one of the other solver).
 struct RestartInput {
   Scene scene;
-  SolverState state;
+  std::optional<SolverState> state;
+  std::optional<dem::DemState> dem_state;
 };
 RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::string>& sets);
 

@@ -47,6 +47,18 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
               << " is not allowed; allowed: 0 " << (cohesion ? "<=" : "<") << " low < high and tolerance > 0\n";
     return kExitBadInput;
   }
+  // A given stage-1 checkpoint is read before anything is written: a bad one leaves no directory.
+  std::optional<SolverState> gravity;
+  std::string gravity_file;
+  if (!o.restart.empty()) {
+    try {
+      gravity = io::readCheckpoint(o.restart).state;
+    } catch (const io::CheckpointError& e) {
+      std::cerr << "error: --restart " << e.what() << "\nlandslide: nothing was written\n";
+      return kExitBadInput;
+    }
+    gravity_file = o.restart;
+  }
   const fs::path dir = o.out;
   if (refuseOutputDirectory(dir, o.force)) return kExitBadInput;
   if (o.threads > 0) omp_set_num_threads(o.threads);
@@ -54,22 +66,12 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
   fs::create_directories(dir);
 
   // Stage 1, shared by every trial: run it here unless a checkpoint from an earlier search is given.
-  std::optional<SolverState> gravity;
-  std::string gravity_file;
-  if (!o.restart.empty()) {
-    try {
-      gravity = io::readCheckpoint(o.restart).state;
-    } catch (const io::CheckpointError& e) {
-      std::cerr << "error: --restart " << e.what() << "\n";
-      return kExitBadInput;
-    }
-    gravity_file = o.restart;
-  } else {
+  if (!gravity) {
     std::vector<std::string> sets = o.sets;
     sets.push_back("loading.mode=gravity");
     const Scene g = Scene::load(o.scene, sets);
     std::cerr << "landslide " << kind << ": stage 1 (damped gravity, large cohesion) ...\n";
-    RunOutcome r = runScene(g, dir / "gravity", {o.scene, std::nullopt, "", true});
+    RunOutcome r = runScene(g, dir / "gravity", {o.scene, std::nullopt, "", true, std::nullopt});
     if (!r.ok) {
       std::cerr << "error: stage 1: " << r.error << "\n";
       return kExitRunFailed;
@@ -99,7 +101,7 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
     const std::string name = (cohesion ? "c_" : "F_") + number(x);
     const fs::path run_dir = dir / "runs" / name;
     const Scene s = sceneFor(x);
-    RunOutcome r = runScene(s, run_dir, {o.scene, gravity, gravity_file, true});
+    RunOutcome r = runScene(s, run_dir, {o.scene, gravity, gravity_file, true, std::nullopt});
     TrialRun t;
     t.parameter = x;
     t.ok = r.ok;

@@ -3,6 +3,7 @@ add_executable(cli_tests
   AnalyzeTest.cpp
   BadInputTest.cpp
   DefaultSceneTest.cpp
+  DemRestartTest.cpp
   DemSceneTest.cpp
   DiskFullTest.cpp
   LemCommandTest.cpp

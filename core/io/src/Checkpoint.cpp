@@ -1,115 +1,15 @@
 #include "landslide/io/Checkpoint.hpp"
 
-#include <hdf5.h>
-#include <unistd.h>
-
-#include <cstring>
-#include <fstream>
-#include <vector>
+#include "Hdf5File.hpp"
 
 namespace landslide::io {
+
+using namespace detail;
 
 namespace {
 
 constexpr const char* kFormatName = "landslide-checkpoint";
 
-// Closes an HDF5 handle when it leaves scope.
-class Handle {
- public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  hid_t get() const { return id_; }
-  bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-void quietHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-
-void writeDataset(hid_t file, const char* name, hid_t type, const void* data, hsize_t rows, hsize_t cols) {
-  const hsize_t dims[2] = {rows, cols};
-  Handle space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-  Handle set(H5Dcreate2(file, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-  if (!set.ok() || H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    throw CheckpointError(std::string("cannot write dataset ") + name);
-}
-
-template <class T>
-void readDataset(hid_t file, const std::filesystem::path& path, const char* name, hid_t type, std::vector<T>& out,
-                 hsize_t rows, hsize_t cols) {
-  Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  if (!set.ok()) throw CheckpointError(path.string() + ": checkpoint has no dataset '" + name + "'");
-  Handle space(H5Dget_space(set.get()), H5Sclose);
-  hsize_t dims[2] = {0, 0};
-  const int rank = H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  const hsize_t n = rank == 1 ? dims[0] : dims[0] * dims[1];
-  if (rank < 1 || dims[0] != rows || (rank == 2 && dims[1] != cols) || (rank == 1 && cols != 1))
-    throw CheckpointError(path.string() + ": dataset '" + name + "' has the wrong shape");
-  out.resize(n);
-  if (H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    throw CheckpointError(path.string() + ": cannot read dataset '" + name + "' (truncated file?)");
-}
-
-hsize_t datasetRows(hid_t file, const char* name) {
-  Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  if (!set.ok()) return 0;
-  Handle space(H5Dget_space(set.get()), H5Sclose);
-  hsize_t dims[2] = {0, 0};
-  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  return dims[0];
-}
-
-void writeString(hid_t loc, const char* name, const std::string& value) {
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), value.size() + 1);
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle attr(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!attr.ok() || H5Awrite(attr.get(), type.get(), value.c_str()) < 0)
-    throw CheckpointError(std::string("cannot write attribute ") + name);
-}
-
-template <class T>
-void writeScalar(hid_t loc, const char* name, hid_t type, T value) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle attr(H5Acreate2(loc, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!attr.ok() || H5Awrite(attr.get(), type, &value) < 0)
-    throw CheckpointError(std::string("cannot write attribute ") + name);
-}
-
-std::string readString(hid_t loc, const std::filesystem::path& path, const char* name) {
-  Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-  if (!attr.ok()) throw CheckpointError(path.string() + ": checkpoint has no attribute '" + name + "'");
-  Handle type(H5Aget_type(attr.get()), H5Tclose);
-  const size_t size = H5Tget_size(type.get());
-  std::vector<char> buf(size + 1, '\0');
-  Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(mem.get(), size);
-  if (H5Aread(attr.get(), mem.get(), buf.data()) < 0)
-    throw CheckpointError(path.string() + ": cannot read attribute '" + name + "'");
-  return std::string(buf.data());
-}
-
-template <class T>
-T readScalar(hid_t loc, const std::filesystem::path& path, const char* name, hid_t type) {
-  Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-  T v{};
-  if (!attr.ok() || H5Aread(attr.get(), type, &v) < 0)
-    throw CheckpointError(path.string() + ": checkpoint has no readable attribute '" + name + "'");
-  return v;
-}
-
-std::vector<double> flatten(const std::vector<Vec3>& v) {
-  std::vector<double> out(3 * v.size());
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int k = 0; k < 3; ++k) out[3 * i + k] = v[i][k];
-  return out;
-}
 std::vector<double> flatten(const std::vector<Mat3>& v) {
   std::vector<double> out(9 * v.size());
   for (std::size_t i = 0; i < v.size(); ++i)
@@ -119,20 +19,16 @@ std::vector<double> flatten(const std::vector<Mat3>& v) {
 
 }  // namespace
 
+CheckpointKind checkpointKind(const std::filesystem::path& path) {
+  const OpenedCheckpoint c = openCheckpoint(path);
+  if (c.format == kFormatName) return CheckpointKind::Sph;
+  if (c.format == kDemCheckpointFormatName) return CheckpointKind::Dem;
+  throw CheckpointError(path.string() + ": an HDF5 file, but not a landslide checkpoint (format '" + c.format + "')");
+}
+
 void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
-  quietHdf5();
   const SolverState& s = c.state;
-  // The file is built in memory (HDF5's core driver, no backing store) and written out by us: a full
-  // disk then fails a plain write that we check and clean up, and never leaves HDF5 holding a
-  // half-written file it would try to close again at exit.
-  std::vector<char> image;
-  {
-    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    if (!fapl.ok() || H5Pset_fapl_core(fapl.get(), 1 << 20, 0) < 0)
-      throw CheckpointError("cannot create checkpoint " + path.string() + " (HDF5 core driver)");
-    Handle file(H5Fcreate(path.filename().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
-    if (!file.ok()) throw CheckpointError("cannot create checkpoint " + path.string());
-    const hid_t f = file.get();
+  writeFileImage(path, [&](hid_t f) {
     writeString(f, "format", kFormatName);
     writeScalar(f, "format_version", H5T_NATIVE_INT, c.format_version);
     writeString(f, "software_version", c.software_version);
@@ -154,7 +50,7 @@ void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
     for (const auto& [name, v] : {std::pair{"position", &s.position}, {"initial_position", &s.initial_position},
                                   {"stage_reference", &s.stage_reference}, {"velocity", &s.velocity},
                                   {"acceleration", &s.acceleration}})
-      writeDataset(f, name, H5T_NATIVE_DOUBLE, flatten(*v).data(), n, 3);
+      writeVec3s(f, name, *v);
     writeDataset(f, "stress", H5T_NATIVE_DOUBLE, flatten(s.stress).data(), n, 9);
     for (const auto& [name, v] : {std::pair{"mass", &s.mass}, {"density", &s.density},
                                   {"plastic_strain", &s.plastic_strain},
@@ -167,44 +63,17 @@ void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
       writeDataset(f, "detector_speeds", H5T_NATIVE_DOUBLE, s.detector_speeds.data(), m, 1);
       writeDataset(f, "detector_displacements", H5T_NATIVE_DOUBLE, s.detector_displacements.data(), m, 1);
     }
-    if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) throw CheckpointError("cannot write checkpoint " + path.string());
-    const ssize_t size = H5Fget_file_image(f, nullptr, 0);
-    if (size <= 0) throw CheckpointError("cannot write checkpoint " + path.string() + " (no file image)");
-    image.resize(static_cast<std::size_t>(size));
-    if (H5Fget_file_image(f, image.data(), image.size()) != size)
-      throw CheckpointError("cannot write checkpoint " + path.string() + " (no file image)");
-  }
-  const auto tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
-  std::error_code ec;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(image.data(), static_cast<std::streamsize>(image.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp, ec);
-      throw CheckpointError("cannot write checkpoint " + path.string() + " (disk full or not writable?)");
-    }
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw CheckpointError("cannot write checkpoint " + path.string() + ": " + ec.message());
-  }
+  });
 }
 
 Checkpoint readCheckpoint(const std::filesystem::path& path) {
-  quietHdf5();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw CheckpointError(path.string() + ": no such checkpoint file");
-  if (H5Fis_hdf5(path.c_str()) <= 0)
-    throw CheckpointError(path.string() + ": not an HDF5 checkpoint (or the file is truncated)");
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) throw CheckpointError(path.string() + ": cannot open the checkpoint (truncated or damaged file?)");
-  const hid_t f = file.get();
-  Checkpoint c;
-  if (!H5Aexists(f, "format") || readString(f, path, "format") != kFormatName)
+  const OpenedCheckpoint opened = openCheckpoint(path);
+  if (opened.format == kDemCheckpointFormatName)
+    throw CheckpointError(path.string() + ": a DEM checkpoint, not an SPH one");
+  if (opened.format != kFormatName)
     throw CheckpointError(path.string() + ": an HDF5 file, but not a landslide checkpoint");
+  const hid_t f = opened.file.get();
+  Checkpoint c;
   c.format_version = readScalar<int>(f, path, "format_version", H5T_NATIVE_INT);
   if (c.format_version != kCheckpointFormatVersion)
     throw CheckpointError(path.string() + ": checkpoint format version " + std::to_string(c.format_version) +
@@ -228,17 +97,11 @@ Checkpoint readCheckpoint(const std::filesystem::path& path) {
   if (n == 0) throw CheckpointError(path.string() + ": checkpoint holds no particles");
   readDataset(f, path, "id", H5T_NATIVE_INT64, s.id, n, 1);
   readDataset(f, path, "kind", H5T_NATIVE_UINT8, s.kind, n, 1);
-  auto vecs = [&](const char* name, std::vector<Vec3>& out) {
-    std::vector<double> flat;
-    readDataset(f, path, name, H5T_NATIVE_DOUBLE, flat, n, 3);
-    out.resize(n);
-    for (hsize_t i = 0; i < n; ++i) out[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
-  };
-  vecs("position", s.position);
-  vecs("initial_position", s.initial_position);
-  vecs("stage_reference", s.stage_reference);
-  vecs("velocity", s.velocity);
-  vecs("acceleration", s.acceleration);
+  readVec3s(f, path, "position", s.position, n);
+  readVec3s(f, path, "initial_position", s.initial_position, n);
+  readVec3s(f, path, "stage_reference", s.stage_reference, n);
+  readVec3s(f, path, "velocity", s.velocity, n);
+  readVec3s(f, path, "acceleration", s.acceleration, n);
   {
     std::vector<double> flat;
     readDataset(f, path, "stress", H5T_NATIVE_DOUBLE, flat, n, 9);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "landslide/ParallelFor.hpp"
 #include "landslide/dem/ContactCalibration.hpp"
@@ -83,6 +85,7 @@ void DemSolver::setPlaneActive(const std::string& name, bool active) {
 
 DemParticles& DemSolver::mutableParticles() {
   forces_valid_ = false;
+  rest_since_ = -1.0;
   pair_records_.clear();
   wall_records_.clear();
   return particles_;
@@ -343,6 +346,97 @@ double DemSolver::gravitationalEnergy() const {
   for (std::size_t i = 0; i < particles_.size(); ++i)
     e -= particles_.mass[i] * settings_.gravity.dot(particles_.position[i]);
   return e;
+}
+
+DemState DemSolver::state() const {
+  DemState s;
+  s.time = time_;
+  s.time_step = dt_;
+  s.rest_since = rest_since_;
+  s.step = step_;
+  s.forces_valid = forces_valid_;
+  const auto& p = particles_;
+  s.id = p.id;
+  s.semi_axes.reserve(p.size());
+  s.blockiness.reserve(p.size());
+  for (const auto& q : p.shape) {
+    s.semi_axes.push_back(q.semiAxes());
+    s.blockiness.push_back(q.blockiness());
+  }
+  s.mass = p.mass;
+  s.inertia = p.inertia;
+  s.position = p.position;
+  s.initial_position = p.initial_position;
+  s.velocity = p.velocity;
+  s.force = p.force;
+  s.torque = p.torque;
+  s.angular_momentum = p.angular_momentum;
+  s.angular_velocity = p.angular_velocity;
+  s.orientation.reserve(p.size());
+  for (const auto& q : p.orientation) s.orientation.emplace_back(q.w(), q.x(), q.y(), q.z());
+  s.pair_contacts = pair_records_;
+  s.wall_contacts = wall_records_;
+  for (const auto& w : planes_) {
+    s.wall_names.push_back(w.name);
+    s.wall_active.push_back(w.active ? 1 : 0);
+  }
+  for (const auto& w : meshes_) {
+    s.wall_names.push_back(w.name);
+    s.wall_active.push_back(w.active ? 1 : 0);
+  }
+  return s;
+}
+
+void DemSolver::restore(const DemState& s) {
+  const std::size_t n = s.position.size();
+  for (std::size_t size : {s.id.size(), s.semi_axes.size(), s.blockiness.size(), s.mass.size(), s.inertia.size(),
+                           s.initial_position.size(), s.velocity.size(), s.force.size(), s.torque.size(),
+                           s.angular_momentum.size(), s.angular_velocity.size(), s.orientation.size()})
+    if (size != n) throw std::invalid_argument("the DEM state's particle fields differ in length");
+  if (s.wall_names.size() != planes_.size() + meshes_.size() || s.wall_active.size() != s.wall_names.size())
+    throw std::invalid_argument("the DEM state has " + std::to_string(s.wall_names.size()) + " walls, the scene " +
+                                std::to_string(planes_.size() + meshes_.size()));
+  for (std::size_t w = 0; w < s.wall_names.size(); ++w) {
+    const std::string& mine = w < planes_.size() ? planes_[w].name : meshes_[w - planes_.size()].name;
+    if (mine != s.wall_names[w])
+      throw std::invalid_argument("the DEM state's wall " + std::to_string(w) + " is '" + s.wall_names[w] +
+                                  "', the scene's '" + mine + "'");
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(s.blockiness[i] >= 2.0) || !(s.semi_axes[i].minCoeff() > 0.0) || !(s.mass[i] > 0.0))
+      throw std::invalid_argument("the DEM state's particle " + std::to_string(i) + " has no valid shape or mass");
+  DemParticles p;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector4d& q = s.orientation[i];
+    p.add(SuperQuadric(s.semi_axes[i], s.blockiness[i]), 1.0, s.position[i], Quat(q[0], q[1], q[2], q[3]));
+  }
+  // Stored, not recomputed: the quaternion was normalised when added, and mass and inertia are what
+  // the run had, bit for bit.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector4d& q = s.orientation[i];
+    p.orientation[i] = Quat(q[0], q[1], q[2], q[3]);
+  }
+  p.id = s.id;
+  p.mass = s.mass;
+  p.inertia = s.inertia;
+  p.initial_position = s.initial_position;
+  p.velocity = s.velocity;
+  p.force = s.force;
+  p.torque = s.torque;
+  p.angular_momentum = s.angular_momentum;
+  p.angular_velocity = s.angular_velocity;
+  particles_ = std::move(p);
+  pair_records_ = s.pair_contacts;
+  wall_records_ = s.wall_contacts;
+  for (std::size_t w = 0; w < s.wall_names.size(); ++w) {
+    if (w < planes_.size()) planes_[w].active = s.wall_active[w] != 0;
+    else meshes_[w - planes_.size()].active = s.wall_active[w] != 0;
+  }
+  time_ = s.time;
+  dt_ = s.time_step;
+  rest_since_ = s.rest_since;
+  step_ = s.step;
+  forces_valid_ = s.forces_valid;
 }
 
 }  // namespace landslide::dem

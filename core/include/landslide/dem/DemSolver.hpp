@@ -15,6 +15,7 @@
 #include "landslide/dem/BroadPhase.hpp"
 #include "landslide/dem/ContactModel.hpp"
 #include "landslide/dem/DemParticles.hpp"
+#include "landslide/dem/DemState.hpp"
 #include "landslide/dem/DemWalls.hpp"
 
 namespace landslide::dem {
@@ -58,9 +59,18 @@ class DemSolver {
   // until `max_time` of simulated time has passed; returns whether rest was reached.
   template <class Callback>
   bool runUntilRest(double max_time, Callback&& after_step);
+  // The same, without forgetting how long the particles have been at rest already, up to the
+  // absolute time `end_time`: what a run restarted from a checkpoint calls to go on exactly.
+  template <class Callback>
+  bool continueUntilRest(double end_time, Callback&& after_step);
+
+  // The whole state (particles, contact histories, clock, walls on or off), and back. restore()
+  // throws std::invalid_argument when the state's walls are not this solver's.
+  DemState state() const;
+  void restore(const DemState& state);
 
   const DemParticles& particles() const { return particles_; }
-  // Changing particles invalidates forces and contact history.
+  // Changing particles invalidates forces and contact history, and restarts the rest clock.
   DemParticles& mutableParticles();
   const DemSettings& settings() const { return settings_; }
   const Domain& domain() const { return domain_; }
@@ -78,10 +88,7 @@ class DemSolver {
   double collisionTime() const;
 
  private:
-  struct Record {
-    std::uint64_t key;
-    ContactHistory history;
-  };
+  using Record = DemContactRecord;
   void halfKick();
   void drift();
   void computeForces();
@@ -114,8 +121,13 @@ class DemSolver {
 
 template <class Callback>
 bool DemSolver::runUntilRest(double max_time, Callback&& after_step) {
-  const double end = time_ + max_time;
   rest_since_ = -1.0;
+  return continueUntilRest(time_ + max_time, after_step);
+}
+
+template <class Callback>
+bool DemSolver::continueUntilRest(double end, Callback&& after_step) {
+  if (atRest()) return true;
   while (time_ < end - 0.5 * dt_) {
     step();
     after_step(*this);

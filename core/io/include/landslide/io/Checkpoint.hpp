@@ -10,6 +10,7 @@
 namespace landslide::io {
 
 inline constexpr int kCheckpointFormatVersion = 1;
+inline constexpr const char* kDemCheckpointFormatName = "landslide-dem-checkpoint";
 
 struct Checkpoint {
   SolverState state;
@@ -28,5 +29,10 @@ class CheckpointError : public std::runtime_error {
 // complete one.
 void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c);
 Checkpoint readCheckpoint(const std::filesystem::path& path);
+
+// Which solver wrote a checkpoint (SPH: this file's Checkpoint; DEM: DemCheckpoint.hpp); throws
+// CheckpointError for anything that is not a landslide checkpoint.
+enum class CheckpointKind { Sph, Dem };
+CheckpointKind checkpointKind(const std::filesystem::path& path);
 
 }  // namespace landslide::io
