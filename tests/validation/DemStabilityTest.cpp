@@ -1,11 +1,12 @@
 // DEM numerical stability: the time-step fraction swept up to and past the velocity-Verlet limit on a
 // dense, gravity-loaded bed (the run stays bounded or the guard stops it: never a silent blow-up), a
 // cube-like super-quadric coming to rest on its face at the height its semi-axis gives, and a run
-// that is bitwise the same for one and two threads.
+// that is bitwise the same for one and two threads, and after its state is restored into a new solver.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "landslide/dem/DemSolver.hpp"
@@ -145,4 +146,60 @@ TEST(DemStability, SuperQuadricAssemblyIsBitwiseTheSameOnOneAndTwoThreads) {
   for (std::size_t i = 0; i < one.size(); ++i)
     differ += one.position[i] != two.position[i] || one.orientation[i].coeffs() != two.orientation[i].coeffs();
   EXPECT_EQ(differ, 0u);
+}
+
+// A restart's core: the state of a frictional super-quadric assembly in the middle of settling, put
+// into a freshly built solver, carries on exactly as the original does (forces, tangential springs,
+// rolling history and quaternions all in the state); a solver with other walls refuses it.
+TEST(DemStability, SuperQuadricStateRestoredIntoAFreshSolverGoesOnBitwise) {
+  ParticleDistribution d;
+  d.spheres = false;
+  d.diameter = 0.01;
+  d.size_spread = 0.2;
+  d.aspect_b = 0.8;
+  d.aspect_c = 0.6;
+  d.blockiness = 4.0;
+  DemSettings s;
+  s.contact.normal_stiffness = 2e4;
+  s.rolling_law = "elastic_plastic";
+  s.contact.rolling_friction = 0.1;
+  s.periodic_z = true;
+  s.width = 0.03;
+  auto walls = [](DemSolver& solver) {
+    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
+    solver.addPlane({"left", Vec3::Zero(), Vec3::UnitX(), true});
+    solver.addPlane({"right", Vec3(0.06, 0, 0), -Vec3::UnitX(), true});
+  };
+  std::mt19937 rng(9);
+  DemParticles p;
+  fillLattice(p, d, Vec3::Zero(), Vec3(0.06, 0.2, 0.03), 150, rng);
+  DemSolver original(s, std::move(p));
+  walls(original);
+  // Until the pile is forming (grains fall from the lattice for ~0.1 s first).
+  for (int k = 0; k < 20000 && original.diagnostics().pair_contacts < 40; ++k) original.step();
+  std::printf("state taken at step %llu, t = %.4f s, %zu pair contacts\n",
+              static_cast<unsigned long long>(original.stepCount()), original.time(),
+              original.diagnostics().pair_contacts);
+  const DemState saved = original.state();
+  ASSERT_GE(saved.pair_contacts.size(), 40u) << "the grains must be in contact";
+
+  DemSolver fresh(s, DemParticles{});
+  walls(fresh);
+  fresh.restore(saved);
+  for (int k = 0; k < 3000; ++k) {
+    original.step();
+    fresh.step();
+  }
+  EXPECT_EQ(fresh.stepCount(), original.stepCount());
+  const DemParticles &a = original.particles(), &b = fresh.particles();
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t differ = 0;  // bitwise identity is the claim, so exact comparison
+  for (std::size_t i = 0; i < a.size(); ++i)
+    differ += a.position[i] != b.position[i] || a.orientation[i].coeffs() != b.orientation[i].coeffs() ||
+              a.angular_momentum[i] != b.angular_momentum[i];
+  EXPECT_EQ(differ, 0u);
+
+  DemSolver other(s, DemParticles{});
+  other.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
+  EXPECT_THROW(other.restore(saved), std::invalid_argument);
 }
