@@ -1,5 +1,7 @@
 #include "DemScene.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 
@@ -51,13 +53,21 @@ void appendDemProblems(const Scene& s, const std::function<std::string(const std
   if (!(s.number("loading.gravity") > 0.0) && setup != "packing")
     errors.push_back(where("loading.gravity") + ": loading.gravity = 0 leaves a DEM " + setup +
                      " scene without a driving force; allowed: a number in (0, 100]");
-  // Resource limit: about 1.5 KiB per particle (fields, contacts, history, the last good copy).
+  // Resource limit: refuse up front a scene that cannot fit in memory, with the estimate. A whole run
+  // peaks at about 2.9 KiB per grain (fields, candidate-pair slots, contact histories, the last good
+  // state, the checkpoint and VTU images; /usr/bin/time on column collapses of 2,000 to 41,000 grains):
+  // 4 KiB with a margin. The column is filled 15% over before it is trimmed.
   if (setup != "incline") {
     const double volume = s.number("column.width") * s.number("column.height") * s.number("dem.slice_thickness");
-    const double count = 0.65 * volume / d.meanVolume();
-    if (count > 5.0e7)
+    const double count = 1.15 * 0.65 * volume / d.meanVolume();
+    const double bytes = count * 4096.0;
+    const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
+    if (count > 5.0e7 || (available > 0 && bytes > 0.8 * available))
       errors.push_back(where("particles.diameter") + ": particles.diameter = " + fmt(d.diameter) + " needs about " +
-                       fmt(count) + " particles for this column; allowed: a diameter giving at most 5e7 particles");
+                       fmt(count) + " particles and " + fmt(bytes / 1073741824.0) +
+                       " GiB of memory for this column, more than this machine has (" +
+                       fmt(available / 1073741824.0) +
+                       " GiB); allowed: a diameter that needs less than 80% of the memory and at most 5e7 particles");
   }
 }
 

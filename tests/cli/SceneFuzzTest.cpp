@@ -93,4 +93,18 @@ TEST(SceneFuzz, TooFineSpacingIsRefusedWithAnEstimate) {
   }
 }
 
+TEST(SceneFuzz, TooFineDemGrainsAreRefusedWithAnEstimate) {
+  // 1 mm grains in a 2 m x 2 m x 0.5 m column: about 1.9e9 grains.
+  try {
+    Scene::parse("solver: dem\ncolumn:\n  width: 2\n  height: 2\n  floor_length: 4\ndem:\n  slice_thickness: 0.5\n"
+                 "particles:\n  diameter: 0.001\n",
+                 "fuzz.yaml", {});
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    const std::string m = e.messages().front();
+    EXPECT_NE(m.find("particles.diameter"), std::string::npos) << m;
+    EXPECT_NE(m.find("GiB of memory"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
