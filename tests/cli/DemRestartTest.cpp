@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "BadCheckpointFixture.hpp"
 #include "CommandRunner.hpp"
 #include "landslide/io/DemCheckpoint.hpp"
 
@@ -106,7 +107,7 @@ TEST(DemRestart, GuardFailureLeavesACheckpointOfTheLastGoodStateToGoOnFrom) {
   fs::remove_all(dir);
 }
 
-class BadDemCheckpoint : public ::testing::Test {
+class BadDemCheckpoint : public BadCheckpointFixture {
  protected:
   void SetUp() override {
     dir_ = freshScratch("bad_dem_ckpt");
@@ -117,16 +118,6 @@ class BadDemCheckpoint : public ::testing::Test {
               0);
     good_ = dir_ / "good" / "checkpoint.h5";
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  void expectRejected(const CommandResult& r, const std::string& message) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(dir_ / "out"));
-  }
-  CommandResult restartFrom(const fs::path& ckpt, const std::string& extra = "") {
-    return runLandslide("run --restart " + ckpt.string() + " --quiet --out " + (dir_ / "out").string() + extra, dir_);
-  }
-  fs::path dir_, good_;
 };
 
 TEST_F(BadDemCheckpoint, OtherWallsAreRefused) {
@@ -138,14 +129,7 @@ TEST_F(BadDemCheckpoint, SphSceneIsRefused) {
   expectRejected(restartFrom(good_, " --set solver=sph"), "not solver: dem");
 }
 
-TEST_F(BadDemCheckpoint, TruncatedIsRefused) {
-  const std::string bytes = readAll(good_);
-  std::ofstream(dir_ / "cut.h5", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  const auto r = restartFrom(dir_ / "cut.h5");
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_TRUE(r.err.find("truncated") != std::string::npos || r.err.find("cannot read") != std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir_ / "out"));
-}
+TEST_F(BadDemCheckpoint, TruncatedIsRefused) { expectTruncatedCopyRejected(); }
 
 TEST_F(BadDemCheckpoint, OtherFormatVersionIsRefused) {
   auto c = landslide::io::readDemCheckpoint(good_);

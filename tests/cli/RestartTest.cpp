@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "BadCheckpointFixture.hpp"
 #include "CommandRunner.hpp"
 #include "landslide/io/Checkpoint.hpp"
 
@@ -57,7 +58,7 @@ TEST(Restart, RestartedRunMatchesUnbrokenRun) {
   fs::remove_all(dir);
 }
 
-class BadCheckpoint : public ::testing::Test {
+class BadCheckpoint : public BadCheckpointFixture {
  protected:
   void SetUp() override {
     dir_ = freshScratch("badckpt");
@@ -68,16 +69,6 @@ class BadCheckpoint : public ::testing::Test {
               0);
     good_ = dir_ / "good" / "checkpoint.h5";
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  CommandResult restartFrom(const fs::path& ckpt, const std::string& extra = "") {
-    return runLandslide("run --restart " + ckpt.string() + " --quiet --out " + (dir_ / "out").string() + extra, dir_);
-  }
-  void expectRejected(const CommandResult& r, const std::string& message) {
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(dir_ / "out"));
-  }
-  fs::path dir_, good_;
 };
 
 TEST_F(BadCheckpoint, MissingFile) { expectRejected(restartFrom(dir_ / "nope.h5"), "no such checkpoint file"); }
@@ -87,14 +78,7 @@ TEST_F(BadCheckpoint, NotHdf5) {
   expectRejected(restartFrom(dir_ / "text.h5"), "not an HDF5 checkpoint");
 }
 
-TEST_F(BadCheckpoint, Truncated) {
-  const std::string bytes = readAll(good_);
-  std::ofstream(dir_ / "cut.h5", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  const auto r = restartFrom(dir_ / "cut.h5");
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_TRUE(r.err.find("truncated") != std::string::npos || r.err.find("cannot read") != std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir_ / "out"));
-}
+TEST_F(BadCheckpoint, Truncated) { expectTruncatedCopyRejected(); }
 
 TEST_F(BadCheckpoint, OtherFormatVersion) {
   auto c = landslide::io::readCheckpoint(good_);

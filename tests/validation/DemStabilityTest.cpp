@@ -31,6 +31,18 @@ DemParticles denseBed(int n, double radius, double density, std::uint32_t seed) 
   return p;
 }
 
+// 1 cm super-quadrics, n = 4, axes 1 : 0.8 : 0.6, sizes +-20%.
+ParticleDistribution blockyEllipsoids() {
+  ParticleDistribution d;
+  d.spheres = false;
+  d.diameter = 0.01;
+  d.size_spread = 0.2;
+  d.aspect_b = 0.8;
+  d.aspect_c = 0.6;
+  d.blockiness = 4.0;
+  return d;
+}
+
 struct Outcome {
   bool guard_stopped = false;
   double max_kinetic = 0.0;
@@ -118,13 +130,7 @@ TEST(DemStability, SuperQuadricAssemblyIsBitwiseTheSameOnOneAndTwoThreads) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     std::mt19937 rng(9);
-    ParticleDistribution d;
-    d.spheres = false;
-    d.diameter = 0.01;
-    d.size_spread = 0.2;
-    d.aspect_b = 0.8;
-    d.aspect_c = 0.6;
-    d.blockiness = 4.0;
+    const ParticleDistribution d = blockyEllipsoids();
     DemParticles p;
     fillLattice(p, d, Vec3::Zero(), Vec3(0.06, 0.2, 0.03), 150, rng);
     DemSettings s;
@@ -152,13 +158,7 @@ TEST(DemStability, SuperQuadricAssemblyIsBitwiseTheSameOnOneAndTwoThreads) {
 // into a freshly built solver, carries on exactly as the original does (forces, tangential springs,
 // rolling history and quaternions all in the state); a solver with other walls refuses it.
 TEST(DemStability, SuperQuadricStateRestoredIntoAFreshSolverGoesOnBitwise) {
-  ParticleDistribution d;
-  d.spheres = false;
-  d.diameter = 0.01;
-  d.size_spread = 0.2;
-  d.aspect_b = 0.8;
-  d.aspect_c = 0.6;
-  d.blockiness = 4.0;
+  const ParticleDistribution d = blockyEllipsoids();
   DemSettings s;
   s.contact.normal_stiffness = 2e4;
   s.rolling_law = "elastic_plastic";
