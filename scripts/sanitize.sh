@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (CMake preset "asan", build-asan/).
 # Leak checking is off: ParaView's VTK and OpenMPI keep allocations alive at exit by design.
-# Pass ctest arguments to run a part, e.g. `scripts/sanitize.sh -L "unit|filters"`. The whole suite
-# takes about an hour on 2 cores, which is why it is not a CI job.
+# Pass ctest arguments to run a part, e.g. `scripts/sanitize.sh -L "unit|filters"`. Sanitized SPH runs
+# are 60-170x slower than Release (measured, one thread), so on 2 cores the suite without its two
+# fine-resolution strength searches takes about 1.5 hours:
+#   scripts/sanitize.sh -E "CriticalCohesion.ReferenceSlopeAtQuarterMetre|SliceCriticalCohesion"
+# and those two would take hours each. That is why it is not a CI job.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
