@@ -3,7 +3,7 @@
 # Leak checking is off: ParaView's VTK and OpenMPI keep allocations alive at exit by design.
 # Pass ctest arguments to run a part, e.g. `scripts/sanitize.sh -L "unit|filters"`. Sanitized SPH runs
 # are 60-170x slower than Release (measured, one thread), so on 2 cores the suite without its two
-# fine-resolution strength searches takes about 1.5 hours:
+# fine-resolution strength searches is about 2 hours of test time (about 1 hour on 2 cores):
 #   scripts/sanitize.sh -E "CriticalCohesion.ReferenceSlopeAtQuarterMetre|SliceCriticalCohesion"
 # and those two would take hours each. That is why it is not a CI job.
 set -euo pipefail
