@@ -29,9 +29,7 @@ void requireShape(hid_t file, const std::filesystem::path& path, const char* nam
     throw CheckpointError(path.string() + ": dataset '" + name + "' has the wrong shape");
 }
 
-void readDatasetRaw(hid_t file, const std::filesystem::path& path, const char* name, hid_t type, void* out,
-                    hsize_t rows, hsize_t cols) {
-  requireShape(file, path, name, rows, cols);
+void readCheckedDataset(hid_t file, const std::filesystem::path& path, const char* name, hid_t type, void* out) {
   Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
   if (H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
     throw CheckpointError(path.string() + ": cannot read dataset '" + name + "' (truncated file?)");

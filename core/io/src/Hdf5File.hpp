@@ -39,14 +39,14 @@ void writeDataset(hid_t file, const char* name, hid_t type, const void* data, hs
 // Throws unless the dataset exists with `rows` x `cols` (cols 1: a column); checked before any
 // allocation, so a damaged count cannot ask for more memory than the file holds.
 void requireShape(hid_t file, const std::filesystem::path& path, const char* name, hsize_t rows, hsize_t cols);
-void readDatasetRaw(hid_t file, const std::filesystem::path& path, const char* name, hid_t type, void* out,
-                    hsize_t rows, hsize_t cols);
+// Reads a dataset whose shape requireShape() has accepted into `out` (room for all of it).
+void readCheckedDataset(hid_t file, const std::filesystem::path& path, const char* name, hid_t type, void* out);
 template <class T>
 void readDataset(hid_t file, const std::filesystem::path& path, const char* name, hid_t type, std::vector<T>& out,
                  hsize_t rows, hsize_t cols) {
   requireShape(file, path, name, rows, cols);
   out.resize(rows * cols);
-  readDatasetRaw(file, path, name, type, out.data(), rows, cols);
+  readCheckedDataset(file, path, name, type, out.data());
 }
 // Rows of a dataset; 0 when it is missing.
 hsize_t datasetRows(hid_t file, const char* name);
