@@ -1,7 +1,5 @@
 #include "DemScene.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 
@@ -61,7 +59,7 @@ void appendDemProblems(const Scene& s, const std::function<std::string(const std
     const double volume = s.number("column.width") * s.number("column.height") * s.number("dem.slice_thickness");
     const double count = 1.15 * 0.65 * volume / d.meanVolume();
     const double bytes = count * 4096.0;
-    const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
+    const double available = physicalMemoryBytes();
     if (count > 5.0e7 || (available > 0 && bytes > 0.8 * available))
       errors.push_back(where("particles.diameter") + ": particles.diameter = " + fmt(d.diameter) + " needs about " +
                        fmt(count) + " particles and " + fmt(bytes / 1073741824.0) +

@@ -19,6 +19,11 @@
 
 namespace landslide::app {
 
+double physicalMemoryBytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * page : 0.0;
+}
+
 SceneError::SceneError(std::vector<std::string> messages)
     : std::runtime_error(messages.empty() ? "invalid scene" : messages.front()), messages_(std::move(messages)) {}
 
@@ -281,7 +286,7 @@ Scene Scene::parse(const std::string& yaml_text, const std::string& origin,
     const double soil = area / (dx * dx) * layers_z;
     const double wall = ((xmax - xmin) / dx + 2 * nl) * nl * layers_z + 2 * nl * ((ymax - base) / dx + 3) * layers_z;
     const double bytes = (soil + wall) * kBytesPerParticle;
-    const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGE_SIZE);
+    const double available = physicalMemoryBytes();
     if (soil + wall > 2.0e9 || (available > 0 && bytes > 0.8 * available)) {
       char msg[400];
       std::snprintf(msg, sizeof msg,

@@ -45,4 +45,7 @@ class Scene {
   std::vector<std::pair<std::string, SceneValue>> values_;
 };
 
+// The machine's physical memory in bytes (0 when unknown), against which scenes are checked up front.
+double physicalMemoryBytes();
+
 }  // namespace landslide::app
