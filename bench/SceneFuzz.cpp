@@ -8,10 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "../tests/support/ResolveScene.hpp"
 #include "../tests/support/SceneMutator.hpp"
-#include "DemScene.hpp"
 #include "Scene.hpp"
-#include "landslide/dem/ContactModel.hpp"
 
 int main(int argc, char** argv) {
   const long n = argc > 1 ? std::atol(argv[1]) : 100000;
@@ -30,14 +29,7 @@ int main(int argc, char** argv) {
   for (long i = 0; i < n; ++i) {
     const std::string text = mutator.mutate(base.str());
     try {
-      const auto scene = landslide::app::Scene::parse(text, "fuzz.yaml", {});
-      (void)scene.solverSettings();
-      if (landslide::app::isDemScene(scene)) {
-        const auto d = landslide::app::demSceneFrom(scene, "fuzz.yaml");
-        const landslide::dem::ContactModel model(d.settings.normal_law, d.settings.tangential_law,
-                                                 d.settings.rolling_law, d.settings.contact);
-        (void)d.particles.shapeOf(d.particles.diameter);
-      }
+      (void)landslide::testing::resolveScene(text, "fuzz.yaml");
       ++accepted;
     } catch (const landslide::app::SceneError&) {
       ++rejected;

@@ -7,10 +7,9 @@
 #include <chrono>
 #include <regex>
 
+#include "../support/ResolveScene.hpp"
 #include "../support/SceneMutator.hpp"
 #include "CommandRunner.hpp"
-#include "DemScene.hpp"
-#include "landslide/dem/ContactModel.hpp"
 #include "Scene.hpp"
 #include "SceneSchema.hpp"
 
@@ -41,15 +40,7 @@ void fuzzScene(const std::string& scene_file, std::uint32_t seed, int kScenes) {
   for (int i = 0; i < kScenes; ++i) {
     const std::string text = mutator.mutate(base);
     try {
-      const Scene s = Scene::parse(text, "fuzz.yaml", {});
-      (void)s.solverSettings();
-      (void)s.toYaml();
-      if (landslide::app::isDemScene(s)) {  // the DEM translation and its contact laws too
-        const auto d = landslide::app::demSceneFrom(s, "fuzz.yaml");
-        const landslide::dem::ContactModel model(d.settings.normal_law, d.settings.tangential_law,
-                                                 d.settings.rolling_law, d.settings.contact);
-        (void)d.particles.shapeOf(d.particles.diameter);
-      }
+      (void)resolveScene(text, "fuzz.yaml").toYaml();
       ++accepted;
     } catch (const SceneError& e) {
       ++rejected;
