@@ -247,7 +247,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   } else {
     progress.phase = ds.setup == "incline" ? "incline" : "settle";
     progress.next_output = ds.output_interval;  // the first snapshot is the start itself
-    progress.incline_start = solver.particles().position[0];
+    if (ds.setup == "incline") progress.incline_start = solver.particles().position[0];
   }
 
   if (!setup.quiet)
