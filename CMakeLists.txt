@@ -16,10 +16,19 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 option(LANDSLIDE_WITH_PARAVIEW "Use ParaView's VTK and build the ParaView plugin when ParaView is installed" ON)
 option(LANDSLIDE_BUILD_TESTS "Build the test suite" ON)
 option(LANDSLIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-
+# Which sanitizers LANDSLIDE_SANITIZE builds with. Both at once is the default; one at a time runs the
+# heavy tests in a fraction of the combined time (UBSan stacks ~5x on top of ASan's ~10x, measured).
+set(LANDSLIDE_SANITIZERS "address;undefined" CACHE STRING
+    "Sanitizers for LANDSLIDE_SANITIZE=ON: address, undefined, or both (address;undefined)")
 if(LANDSLIDE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  foreach(sanitizer IN LISTS LANDSLIDE_SANITIZERS)
+    if(NOT sanitizer MATCHES "^(address|undefined)$")
+      message(FATAL_ERROR "LANDSLIDE_SANITIZERS: '${sanitizer}' is not one of address, undefined")
+    endif()
+  endforeach()
+  list(JOIN LANDSLIDE_SANITIZERS "," sanitize_list)
+  add_compile_options(-fsanitize=${sanitize_list} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${sanitize_list})
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

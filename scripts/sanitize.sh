@@ -1,17 +1,26 @@
 #!/usr/bin/env bash
-# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (CMake preset "asan", build-asan/).
-# Leak checking is off: ParaView's VTK and OpenMPI keep allocations alive at exit by design.
-# Pass ctest arguments to run a part, e.g. `scripts/sanitize.sh -L "unit|filters"`. Sanitized SPH runs
-# are 60-170x slower than Release (measured, one thread), so on 2 cores the suite without its two
-# fine-resolution strength searches is about 2 hours of test time (about 1 hour on 2 cores):
-#   scripts/sanitize.sh -E "CriticalCohesion.ReferenceSlopeAtQuarterMetre|SliceCriticalCohesion"
-# and those two would take hours each. That is why it is not a CI job.
+# The test suite under the sanitizers. Usage:
+#   scripts/sanitize.sh [asan|address|undefined] [ctest arguments...]
+# asan (the default): AddressSanitizer + UndefinedBehaviorSanitizer in one build (build-asan/);
+# address / undefined: each alone (build-address/, build-undefined/). Leak checking is off: ParaView's
+# VTK and OpenMPI keep allocations alive at exit by design.
+# Cost, measured on one thread (SlopeStability.StableAt30kPa, 4.4 s in Release): ASan alone 46.5 s,
+# UBSan alone 30.6 s, both in one build 216 s. With both, the suite without its two fine-resolution
+# strength searches is about 2 hours of test time (about 1 hour on 2 cores):
+#   scripts/sanitize.sh asan -E "CriticalCohesion.ReferenceSlopeAtQuarterMetre|SliceCriticalCohesion"
+# and those two take hours each; each sanitizer alone runs the whole suite in well under an hour:
+#   scripts/sanitize.sh address && scripts/sanitize.sh undefined
+# That is why it is not a CI job.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+preset=asan
+case "${1:-}" in
+  asan|address|undefined) preset="$1"; shift ;;
+esac
 bash scripts/install-deps.sh
-cmake --preset asan
-cmake --build --preset asan --parallel "$(nproc)"
+cmake --preset "$preset"
+cmake --build --preset "$preset" --parallel "$(nproc)"
 # One OpenMP thread per test and one test per core: instrumented OpenMP loops on shared cores wait on
 # descheduled threads and run many times slower than the same work spread over processes.
 export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
-ctest --preset asan --parallel "$(nproc)" --timeout 6000 "$@"
+ctest --preset "$preset" --parallel "$(nproc)" --timeout 6000 "$@"

@@ -16,7 +16,7 @@ set_tests_properties(paraview.plugin_filters PROPERTIES FIXTURES_REQUIRED paravi
   FAIL_REGULAR_EXPRESSION "FAIL ")
 # pvbatch itself is not instrumented, so under the sanitizers the ASan runtime has to be loaded
 # before ParaView's libraries for the instrumented plugin to load at all.
-if(LANDSLIDE_SANITIZE)
+if(LANDSLIDE_SANITIZE AND "address" IN_LIST LANDSLIDE_SANITIZERS)
   execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
                   OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
   set_property(TEST paraview.plugin_filters APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${asan_runtime}")
