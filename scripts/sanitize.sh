@@ -8,7 +8,8 @@
 # UBSan alone 30.6 s, both in one build 216 s. With both, the suite without its two fine-resolution
 # strength searches is about 2 hours of test time (about 1 hour on 2 cores):
 #   scripts/sanitize.sh asan -E "CriticalCohesion.ReferenceSlopeAtQuarterMetre|SliceCriticalCohesion"
-# and those two take hours each; each sanitizer alone runs the whole suite in well under an hour:
+# and those two take hours each; each sanitizer alone runs the whole suite (98 min of test time for ASan,
+# 66 min for UBSan; about half that on 2 cores):
 #   scripts/sanitize.sh address && scripts/sanitize.sh undefined
 # That is why it is not a CI job.
 set -euo pipefail
