@@ -17,7 +17,7 @@ option(LANDSLIDE_WITH_PARAVIEW "Use ParaView's VTK and build the ParaView plugin
 option(LANDSLIDE_BUILD_TESTS "Build the test suite" ON)
 option(LANDSLIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Which sanitizers LANDSLIDE_SANITIZE builds with. Both at once is the default; one at a time runs the
-# heavy tests in a fraction of the combined time (UBSan stacks ~5x on top of ASan's ~10x, measured).
+# heavy tests in a fraction of the combined time (measured: each alone 7-10x Release, both in one ~49x).
 set(LANDSLIDE_SANITIZERS "address;undefined" CACHE STRING
     "Sanitizers for LANDSLIDE_SANITIZE=ON: address, undefined, or both (address;undefined)")
 if(LANDSLIDE_SANITIZE)
