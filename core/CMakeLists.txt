@@ -15,6 +15,8 @@ add_library(landslide_core
   src/StateGuard.cpp
   src/WallBoundary.cpp
   src/WendlandC2Kernel.cpp
+  src/coupling/ParticleCloud.cpp
+  src/coupling/SlipSurface.cpp
   src/dem/BroadPhase.cpp
   src/dem/ContactCalibration.cpp
   src/dem/ContactGeometry.cpp

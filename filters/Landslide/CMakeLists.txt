@@ -11,3 +11,5 @@ vtk_module_add_module(Landslide::Filters
   CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
+# The slip-surface and cloud arithmetic is core's (no VTK); the filters wrap it.
+vtk_module_link(Landslide::Filters PRIVATE Landslide::core)

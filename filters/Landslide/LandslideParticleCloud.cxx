@@ -77,41 +77,6 @@ double EstimateSpacing(vtkDataSet* input, const ParticleCloud& cloud) {
   return cloud.planar ? std::sqrt(mean) : std::cbrt(mean);
 }
 
-double HeightField::At(double x) const {
-  if (top.empty()) return 0.0;
-  const double u = (x - x0) / bin - 0.5;
-  if (u <= 0.0) return top.front();
-  const std::size_t i = static_cast<std::size_t>(u);
-  if (i + 1 >= top.size()) return top.back();
-  const double f = u - i;
-  return (1.0 - f) * top[i] + f * top[i + 1];
-}
-
-HeightField GroundSurface(const ParticleCloud& cloud, double bin, double spacing) {
-  HeightField h;
-  const auto [xlo, xhi] = std::minmax_element(cloud.x.begin(), cloud.x.end());
-  h.x0 = *xlo - 0.5 * spacing;
-  h.bin = bin;
-  const std::size_t nb = static_cast<std::size_t>(std::ceil((*xhi + 0.5 * spacing - h.x0) / bin)) + 1;
-  const double none = std::numeric_limits<double>::lowest();
-  h.top.assign(nb, none);
-  for (std::size_t i = 0; i < cloud.x.size(); ++i) {
-    const std::size_t b = std::min(nb - 1, static_cast<std::size_t>((cloud.x[i] - h.x0) / bin));
-    h.top[b] = std::max(h.top[b], cloud.y[i] + 0.5 * spacing);
-  }
-  // Fill empty bins from their neighbours so the surface is continuous.
-  for (std::size_t b = 0; b < nb; ++b) {
-    if (h.top[b] != none) continue;
-    std::size_t l = b, r = b;
-    while (l > 0 && h.top[l] == none) --l;
-    while (r + 1 < nb && h.top[r] == none) ++r;
-    const bool hl = h.top[l] != none, hr = h.top[r] != none;
-    h.top[b] = hl && hr ? h.top[l] + (h.top[r] - h.top[l]) * double(b - l) / double(r - l)
-                        : (hl ? h.top[l] : (hr ? h.top[r] : 0.0));
-  }
-  return h;
-}
-
 void SetFieldNumber(vtkFieldData* fd, const char* name, double value) {
   vtkNew<vtkDoubleArray> a;
   a->SetName(name);
