@@ -6,6 +6,7 @@ add_library(landslide_app STATIC
   src/DemScene.cpp
   src/DemSceneRunner.cpp
   src/DemVtuWriter.cpp
+  src/LandslideOutputs.cpp
   src/LemCommand.cpp
   src/MeshFile.cpp
   src/ProgressReporter.cpp
@@ -19,6 +20,11 @@ add_library(landslide_app STATIC
   src/StrengthSearch.cpp
   src/Version.cpp
   src/VtuWriter.cpp
+  src/pipeline/DemRunoutPhase.cpp
+  src/pipeline/DepositPhase.cpp
+  src/pipeline/LandslidePipeline.cpp
+  src/pipeline/SphFailurePhase.cpp
+  src/pipeline/TransitionPhase.cpp
 )
 target_compile_definitions(landslide_app PRIVATE LANDSLIDE_VERSION="${PROJECT_VERSION}")
 set_target_properties(landslide_app PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -15,8 +15,13 @@ add_library(landslide_core
   src/StateGuard.cpp
   src/WallBoundary.cpp
   src/WendlandC2Kernel.cpp
+  src/coupling/DepositMeasures.cpp
+  src/coupling/GrainFill.cpp
+  src/coupling/MobilisedRegion.cpp
   src/coupling/ParticleCloud.cpp
+  src/coupling/RunoutGround.cpp
   src/coupling/SlipSurface.cpp
+  src/coupling/VelocityMap.cpp
   src/dem/BroadPhase.cpp
   src/dem/ContactCalibration.cpp
   src/dem/ContactGeometry.cpp

@@ -7,6 +7,7 @@
 #include "DemScene.hpp"
 #include "DemSceneRunner.hpp"
 #include "SceneRunner.hpp"
+#include "pipeline/LandslidePipeline.hpp"
 #include "landslide/io/Checkpoint.hpp"
 
 namespace fs = std::filesystem;
@@ -52,7 +53,7 @@ int runCommand(const RunOptions& o) {
 
   RunOutcome r;
   try {
-    r = runScene(*scene, dir, setup);
+    r = isLandslideScene(*scene) ? runLandslide(*scene, dir, setup) : runScene(*scene, dir, setup);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: --restart " << o.restart << ": " << e.what() << "\nlandslide: nothing was written\n";
     return kExitBadInput;
@@ -70,6 +71,14 @@ int runCommand(const RunOptions& o) {
       std::cerr << "landslide: run-out (L - L0)/L0 = " << summary["runout"]["normalised"].get<double>()
                 << " at aspect ratio " << summary["deposit"]["aspect_ratio"].get<double>() << " (Lube et al. 2005: "
                 << summary["references"]["lube_2005_normalised_runout"].get<double>() << ")\n";
+    if (summary.contains("transition"))
+      std::cerr << "landslide: transition: " << summary["transition"]["grains"] << " grains, solid fraction "
+                << summary["transition"]["solid_fraction"].get<double>() << ", DEM/SPH mass "
+                << summary["transition"]["mass_ratio"].get<double>() << "\n";
+    if (summary.contains("runout") && summary["runout"].contains("distance_m"))
+      std::cerr << "landslide: run-out " << summary["runout"]["distance_m"].get<double>() << " m beyond the toe exit, "
+                << "travel angle " << summary["runout"]["travel_angle_deg"].get<double>() << " deg, "
+                << summary["deposit"]["fraction_on_slip_plane"].get<double>() << " of the mass on the slip plane\n";
     if (summary.contains("failure")) {
       const auto& f = summary["failure"];
       std::cerr << "landslide: slope " << (f["detected"].get<bool>() ? "FAILED" : "is stable")
@@ -77,6 +86,10 @@ int runCommand(const RunOptions& o) {
                 << f["decided_by"].get<std::string>() << ")\n";
     }
   }
+  if (summary.contains("outputs"))
+    std::cout << "  deposit:  " << (dir / "analysis" / "deposit.json").string() << "\n"
+              << "  picture:  " << (dir / "landslide.png").string() << "\n"
+              << "  ParaView: paraview --script=" << (dir / "landslide.py").string() << "\n";
   std::cout << "Results: " << fs::absolute(dir).string() << "\n"
             << "  summary:  " << (dir / "summary.json").string() << "\n"
             << "  history:  " << (dir / "history.csv").string() << "\n"

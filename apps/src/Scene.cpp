@@ -296,6 +296,23 @@ Scene Scene::parse(const std::string& yaml_text, const std::string& origin,
       errors.push_back(msg);
     }
   }
+  for (const char* pair : {"major_axis", "aspect_ratio_b", "aspect_ratio_c"}) {
+    const std::string lo = std::string("transition.") + pair + "_min", hi = std::string("transition.") + pair + "_max";
+    if (scene.number(lo) > scene.number(hi))
+      errors.push_back(where(lo) + ": " + lo + " = " + std::to_string(scene.number(lo)) + " exceeds " + hi + " = " +
+                       std::to_string(scene.number(hi)) + "; allowed: a number <= " + hi);
+  }
+  if (scene.number("transition.slice_thickness") > 0.0 &&
+      scene.number("transition.slice_thickness") < 2.0 * scene.number("transition.major_axis_max"))
+    errors.push_back(where("transition.slice_thickness") + ": transition.slice_thickness = " +
+                     std::to_string(scene.number("transition.slice_thickness")) +
+                     " is thinner than two of the largest grains; allowed: 0 (automatic) or a number >= " +
+                     std::to_string(2.0 * scene.number("transition.major_axis_max")));
+  if (std::get<std::string>(scene.value("runout.method")) == "dem" &&
+      std::get<std::string>(scene.value("loading.mode")) != "two_stage")
+    errors.push_back(where("runout.method") + ": runout.method = dem needs the failure decision of loading.mode = "
+                     "two_stage, not '" + std::get<std::string>(scene.value("loading.mode")) +
+                     "'; allowed: runout.method = none, or loading.mode = two_stage");
   appendDemProblems(scene, where, errors);
   if (scene.number("output.history_interval") > scene.number("failure.window"))
     errors.push_back(where("output.history_interval") + ": output.history_interval = " +

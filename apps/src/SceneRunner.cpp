@@ -162,6 +162,10 @@ RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& set
   }
   writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
   out.summary = std::move(summary);
+  out.sph_particles = std::make_shared<const ParticleSet>(solver.particles());
+  out.smoothing_length = solver.smoothingLength();
+  out.spacing = settings.discretisation.spacing;
+  out.end_time = solver.time();
   return out;
 }
 

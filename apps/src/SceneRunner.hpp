@@ -3,10 +3,12 @@
 // summary.json. Shared by `run`, `critical-cohesion` and `factor-of-safety`.
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "Scene.hpp"
+#include "landslide/ParticleSet.hpp"
 #include "landslide/SolverState.hpp"
 #include "landslide/dem/DemState.hpp"
 
@@ -24,6 +26,9 @@ struct RunOutcome {
   bool ok = false;            // false: numerical failure (the last good state is kept)
   std::string error;
   nlohmann::json summary;     // as written to DIR/summary.json
+  // The SPH state at the end of the run, handed in process to the next phase of a pipeline.
+  std::shared_ptr<const ParticleSet> sph_particles;
+  double smoothing_length = 0.0, spacing = 0.0, end_time = 0.0;
 };
 
 // `dir` must have been checked (checkOutputDirectory); it is created. Throws std::invalid_argument when

@@ -51,6 +51,12 @@ std::vector<KeySpec> buildKeys() {
                      true, false));
   k.push_back(number("material.hardening", "0", 0.0, std::nullopt, "Pa", "linear hardening h of k (eq. 15)"));
 
+  k.push_back(number("material.porosity", "0.4", 0.0, 1.0, "",
+                     "porosity n of the soil: the DEM grains of the landslide pack to the solid fraction 1 - n",
+                     false, false));
+  k.push_back(number("material.void_ratio", "0", 0.0, 10.0, "",
+                     "void ratio e; when > 0 it sets the solid fraction 1 / (1 + e) instead of material.porosity"));
+
   k.push_back(positive("sph.spacing", "0.5", "m", "initial particle spacing dx"));
   k.push_back(number("sph.smoothing_ratio", "1.3", 1.0, 2.0, "", "smoothing length h / dx"));
   k.push_back(choice("sph.kernel", "wendland_c2", {"wendland_c2", "cubic_spline"}, "smoothing kernel"));
@@ -104,6 +110,32 @@ std::vector<KeySpec> buildKeys() {
   k.push_back(number("failure.slope_height", "0", 0.0, std::nullopt, "m",
                      "height normalising the displacement; 0: highest minus lowest surface point"));
   k.push_back(boolean("failure.stop_on_decision", "true", "stop the run once failed/stable is decided"));
+
+  // The landslide: SPH failure -> transition -> DEM run-out -> deposit (solver: sph, runout.method: dem).
+  k.push_back(choice("runout.method", "none", {"none", "dem"},
+                     "none: the run ends at the failure decision; dem: a failed slope is handed over to "
+                     "super-quadric DEM grains (transition.*) that run out to rest on the failed slip plane"));
+  k.push_back(positive("runout.max_time", "30", "s", "longest DEM run-out after the transition (it ends at rest)"));
+  k.push_back(positive("runout.output_interval", "0.25", "s", "simulated time between DEM snapshots (dem.pvd)"));
+  k.push_back(positive("transition.major_axis_min", "0.25", "m", "grain major axis 2a uniform from this ..."));
+  k.push_back(positive("transition.major_axis_max", "0.50", "m", "... to this (paper: 0.25-0.50 m)"));
+  k.push_back(number("transition.aspect_ratio_b_min", "0.8", 0.2, 1.0, "", "b/a uniform from this ..."));
+  k.push_back(number("transition.aspect_ratio_b_max", "0.9", 0.2, 1.0, "", "... to this (paper: 0.8-0.9)"));
+  k.push_back(number("transition.aspect_ratio_c_min", "0.7", 0.2, 1.0, "", "c/a uniform from this ..."));
+  k.push_back(number("transition.aspect_ratio_c_max", "0.8", 0.2, 1.0, "", "... to this (paper: 0.7-0.8)"));
+  k.push_back(number("transition.blockiness", "2.0", 2.0, 20.0, "",
+                     "super-quadric exponent n of the grains: 2 an ellipsoid (the paper's fairly rounded grains)"));
+  k.push_back(number("transition.slice_thickness", "0", 0.0, std::nullopt, "m",
+                     "thickness of the periodic DEM slice of a plane-strain landslide; 0: three of the largest "
+                     "grains; a 3D slice uses geometry.width"));
+  k.push_back(number("transition.floor_length", "0", 0.0, std::nullopt, "m",
+                     "length of flat floor beyond the end of the SPH ground for the run-out; 0: three slope heights"));
+  KeySpec tseed{"transition.seed", ValueType::Integer, "1", 0.0, 2147483647.0, true, true, {}, "",
+                "random seed of the grains' sizes, shapes, orientations and lattice jitter"};
+  k.push_back(tseed);
+  KeySpec stages{"transition.growth_stages", ValueType::Integer, "30", 1.0, 1000.0, true, true, {}, "",
+                 "stages of the radius growth that packs the grains into the mobilised region"};
+  k.push_back(stages);
 
   // DEM scenes (solver: dem).
   k.push_back(choice("dem.setup", "column_collapse", {"column_collapse", "packing", "incline"},

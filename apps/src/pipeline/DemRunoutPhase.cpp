@@ -1,0 +1,146 @@
+#include "pipeline/DemRunoutPhase.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "AtomicFile.hpp"
+#include "DemVtuWriter.hpp"
+#include "landslide/coupling/GrainFill.hpp"
+#include "pipeline/TransitionPhase.hpp"
+
+namespace fs = std::filesystem;
+
+namespace landslide::app {
+
+namespace {
+double meanSpeed(const dem::DemParticles& p) {
+  double m = 0.0, mv = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) m += p.mass[i], mv += p.mass[i] * p.velocity[i].norm();
+  return m > 0 ? mv / m : 0.0;
+}
+// The largest speed of the front over `window` (s), from the sampled front positions.
+double frontSpeedMax(const std::vector<std::pair<double, double>>& f, double window, double until) {
+  double best = 0.0;
+  for (std::size_t i = 0, j = 0; i < f.size() && f[i].first <= until; ++i) {
+    while (j < f.size() && f[j].first < f[i].first + window) ++j;
+    if (j >= f.size()) break;
+    best = std::max(best, (f[j].second - f[i].second) / (f[j].first - f[i].first));
+  }
+  return best;
+}
+}  // namespace
+
+PhaseRecord DemRunoutPhase::run(RunContext& c) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const TransitionArtifact& t = *c.transition;
+  const Scene& scene = c.scene;
+  const double t0 = t.failure_time;
+  PhaseRecord r{"dem.runout", t0, t0, 0.0, t.fill.grains.size(), "completed"};
+
+  dem::DemSettings st = landslideDemSettings(scene, grainShapes(scene), t.fill.solid_density);
+  st.periodic_z = true;
+  st.width = t.slice_thickness;
+  const auto& prof = t.ground.profile;
+  double ytop = -1e300, ybot = 1e300;
+  for (const auto& q : prof) ytop = std::max(ytop, q.y), ybot = std::min(ybot, q.y);
+  st.box_lower = Vec3(prof.front().x - 5.0, ybot - 5.0, -1e30);
+  st.box_upper = Vec3(prof.back().x + 5.0, ytop + 4.0 * t.slope_height + 10.0, 1e30);
+  dem::DemSolver solver(st, t.fill.grains);
+  const double W = t.slice_thickness;
+  solver.addMesh({"slip_plane_and_ground", coupling::extrudeRing(prof, false, -W, 2.0 * W), true});
+  solver.addPlane({"back", Vec3(prof.front().x, 0, 0), Vec3::UnitX(), true});
+  solver.addPlane({"end", Vec3(prof.back().x, 0, 0), -Vec3::UnitX(), true});
+
+  fs::create_directories(c.dir / "dem");
+  PvdCollection pvd(c.dir / "dem.pvd");
+  const VtuEncoding encoding = std::get<std::string>(scene.value("output.vtu_encoding")) == "appended_raw"
+                                   ? VtuEncoding::AppendedRaw
+                                   : VtuEncoding::InlineBase64;
+  RunoutArtifact a;
+  std::size_t count = 0;
+  auto snapshot = [&](const dem::DemSolver& s) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06zu.vtu", count++);
+    writeDemParticlesVtu(s.particles(), c.dir / "dem" / name, t0 + s.time(), encoding);
+    pvd.add(t0 + s.time(), std::string("dem/") + name);
+    a.snapshot_times.push_back(t0 + s.time());
+  };
+  const double d_mean = std::cbrt(6.0 * grainShapes(scene).meanVolume() / M_PI);
+  const double out_dt = scene.number("runout.output_interval");
+  const double hist_dt = 0.05;
+  double next_out = out_dt, next_hist = 0.0;
+  bool have_4s = false;
+  std::ostringstream history;
+  auto wall_last = std::chrono::steady_clock::now();
+  const double max_time = scene.number("runout.max_time");
+  auto after = [&](const dem::DemSolver& s) {
+    if (s.time() + 1e-12 >= next_hist) {
+      const double fx = coupling::depositFront(s.particles(), 2.0 * d_mean).x;
+      const double v = meanSpeed(s.particles());
+      a.front.push_back({s.time(), fx});
+      history << t0 + s.time() << "," << s.time() << "," << s.kineticEnergy() << "," << v << "," << fx << ","
+              << s.diagnostics().pair_contacts << "," << s.diagnostics().wall_contacts << ","
+              << s.diagnostics().max_overlap_ratio << "\n";
+      if (!have_4s && s.time() >= 4.0) {
+        have_4s = true;
+        a.mean_speed_at_4s = v;
+        a.figure_states.push_back({t0 + s.time(), s.particles()});
+      }
+      next_hist += hist_dt;
+    }
+    if (s.time() + 1e-12 >= next_out) {
+      next_out += out_dt;
+      snapshot(s);
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (!c.setup.quiet && std::chrono::duration<double>(now - wall_last).count() > 5.0) {
+      wall_last = now;
+      const double el = std::chrono::duration<double>(now - wall0).count();
+      std::cerr << "landslide: dem.runout t = " << t0 + s.time() << " s (" << s.time() << " s after failure), "
+                << "mean speed " << meanSpeed(s.particles()) << " m/s, " << s.diagnostics().pair_contacts
+                << " contacts, ETA <= " << el / std::max(1e-9, s.time()) * (max_time - s.time()) << " s\n";
+    }
+  };
+  if (!c.setup.quiet)
+    std::cerr << "landslide: dem.runout: " << solver.particles().size() << " super-quadric grains, "
+              << omp_get_max_threads() << " threads, dt = " << solver.timeStep() << " s, k_n = "
+              << st.contact.normal_stiffness << " N/m\n";
+  try {
+    snapshot(solver);
+    a.figure_states.push_back({t0, solver.particles()});
+    after(solver);
+    a.at_rest = solver.runUntilRest(max_time, after);
+    snapshot(solver);
+  } catch (const NumericalFailure& e) {
+    c.ok = false;
+    c.error = std::string("dem.runout: ") + e.what();
+    r.status = "numerical_failure";
+  }
+  writeFileAtomically(c.dir / "dem_history.csv",
+                      "time_s,time_after_failure_s,kinetic_energy_J,mean_speed_m_s,front_m,pair_contacts,"
+                      "wall_contacts,max_overlap_ratio\n" + history.str());
+  a.grains = solver.particles();
+  a.figure_states.push_back({t0 + solver.time(), solver.particles()});
+  a.duration = solver.time();
+  a.front_speed_max = frontSpeedMax(a.front, 0.25, 1e30);
+  a.front_speed_initial = frontSpeedMax(a.front, 0.25, 1.0);
+  if (!have_4s) a.mean_speed_at_4s = 0.0;
+  r.end_time_s = t0 + solver.time();
+  if (c.ok) r.status = a.at_rest ? "at_rest" : "time_limit";
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  c.summary["dem"] = {{"steps", solver.stepCount()},
+                      {"time_step_s", solver.timeStep()},
+                      {"normal_stiffness_N_m", st.contact.normal_stiffness},
+                      {"particle_steps_per_second",
+                       r.wall_time_s > 0 ? solver.stepCount() * double(solver.particles().size()) / r.wall_time_s : 0.0},
+                      {"snapshots", count}};
+  c.runout = std::move(a);
+  return r;
+}
+
+}  // namespace landslide::app

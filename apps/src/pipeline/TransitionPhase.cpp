@@ -1,0 +1,172 @@
+#include "pipeline/TransitionPhase.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include "LandslideOutputs.hpp"
+#include "landslide/coupling/MobilisedRegion.hpp"
+#include "landslide/coupling/VelocityMap.hpp"
+#include "landslide/dem/ContactCalibration.hpp"
+
+namespace landslide::app {
+
+coupling::GrainShapeDistribution grainShapes(const Scene& s) {
+  coupling::GrainShapeDistribution d;
+  d.major_axis_min = s.number("transition.major_axis_min");
+  d.major_axis_max = s.number("transition.major_axis_max");
+  d.aspect_b_min = s.number("transition.aspect_ratio_b_min");
+  d.aspect_b_max = s.number("transition.aspect_ratio_b_max");
+  d.aspect_c_min = s.number("transition.aspect_ratio_c_min");
+  d.aspect_c_max = s.number("transition.aspect_ratio_c_max");
+  d.blockiness = s.number("transition.blockiness");
+  return d;
+}
+
+dem::DemSettings landslideDemSettings(const Scene& s, const coupling::GrainShapeDistribution& shapes,
+                                      double solid_density) {
+  dem::DemSettings st;
+  const auto str = [&](const char* k) { return std::get<std::string>(s.value(k)); };
+  st.normal_law = str("contact.normal");
+  st.tangential_law = str("contact.tangential");
+  st.rolling_law = str("contact.rolling");
+  auto& c = st.contact;
+  c.youngs_modulus = s.number("contact.youngs_modulus");
+  c.poisson_ratio = s.number("contact.poisson_ratio");
+  c.restitution = s.number("contact.restitution");
+  c.friction = s.number("contact.friction");
+  c.rolling_friction = s.number("contact.rolling_friction");
+  c.tangential_stiffness_ratio = s.number("contact.tangential_stiffness_ratio");
+  st.wall_friction = s.number("contact.wall_friction");
+  st.wall_rolling_friction = c.rolling_friction;
+  const double g = s.number("loading.gravity");
+  st.gravity = Vec3(0.0, -g, 0.0);
+  const double v_mean = shapes.meanVolume();
+  const double d = std::cbrt(6.0 * v_mean / M_PI);
+  const double m = solid_density * v_mean;
+  double v_ref = s.number("contact.reference_speed");
+  if (!(v_ref > 0.0)) v_ref = 5.0;  // m/s: the landslides of interest move at a few m/s
+  st.reference_speed = v_ref;
+  c.normal_stiffness = s.number("contact.normal_stiffness");
+  if (!(c.normal_stiffness > 0.0))
+    c.normal_stiffness = dem::linearStiffnessFromOverlap(m, v_ref, s.number("contact.target_overlap") * d);
+  st.time_step_fraction = s.number("dem.time_step_fraction");
+  st.max_overlap_ratio = s.number("dem.max_overlap_ratio");
+  st.rest_kinetic_energy = s.number("dem.rest_kinetic_energy_ratio") * m * std::max(g, 1e-3) * d;
+  st.rest_time = s.number("dem.rest_time");
+  return st;
+}
+
+PhaseRecord TransitionPhase::run(RunContext& c) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Scene& scene = c.scene;
+  const ParticleSet& p = *c.sph->sph_particles;
+  const bool slice3d = std::get<long>(scene.value("dimension")) == 3;
+  TransitionArtifact t;
+  t.failure_time = c.sph->end_time;
+  PhaseRecord r{"transition", t.failure_time, t.failure_time, 0.0, 0, "completed"};
+  const double void_ratio = scene.number("material.void_ratio");
+  const double target_solid_fraction =
+      void_ratio > 0.0 ? 1.0 / (1.0 + void_ratio) : 1.0 - scene.number("material.porosity");
+  try {
+    // The live soil as a cloud: positions, volumes, masses, plastic strain rate, velocity.
+    coupling::ParticleCloud cloud;
+    std::vector<double> rate;
+    std::vector<Vec3> velocity;
+    for (std::size_t i = 0; i < p.soilCount(); ++i) {
+      cloud.x.push_back(p.position[i].x());
+      cloud.y.push_back(p.position[i].y());
+      cloud.z.push_back(p.position[i].z());
+      cloud.mass.push_back(p.mass[i]);
+      cloud.volume.push_back(p.mass[i] / p.density[i]);
+      rate.push_back(p.plastic_strain_rate[i]);
+      velocity.push_back(p.velocity[i]);
+    }
+    cloud.updateExtent();
+    const double dx = c.sph->spacing, h = c.sph->smoothing_length;
+    coupling::SlipSurfaceSettings ss;  // the defaults of vtkLandslideSlipSurface
+    ss.spacing = dx;
+    ss.smoothing_radius = h;
+    t.slip = coupling::findSlipSurface(cloud, rate, ss);
+    const coupling::HeightField ground = coupling::groundSurface(cloud, dx, dx);
+    const double base = scene.number("geometry.base");
+    t.region = coupling::mobilisedRegion(t.slip, ground, base, dx);
+
+    const coupling::GrainShapeDistribution shapes = grainShapes(scene);
+    t.slice_thickness = slice3d ? c.sph->summary["scene"]["geometry"]["width"].get<double>()
+                                : (scene.number("transition.slice_thickness") > 0.0
+                                       ? scene.number("transition.slice_thickness")
+                                       : 3.0 * shapes.major_axis_max);
+    coupling::GrainFillSettings fs;
+    fs.shapes = shapes;
+    fs.target_solid_fraction = target_solid_fraction;
+    fs.slice_thickness = t.slice_thickness;
+    fs.bulk_density = scene.number("material.density");
+    fs.seed = static_cast<unsigned>(std::get<long>(scene.value("transition.seed")));
+    fs.growth_stages = static_cast<int>(std::get<long>(scene.value("transition.growth_stages")));
+    fs.dem = landslideDemSettings(scene, shapes, fs.bulk_density / fs.target_solid_fraction);
+    if (!c.setup.quiet)
+      std::cerr << "landslide: transition: slip surface from (" << t.slip.points.front().x << ", "
+                << t.slip.points.front().y << ") to (" << t.slip.points.back().x << ", " << t.slip.points.back().y
+                << ") m, mobilised region " << t.region.area() << " m^2; filling a " << t.slice_thickness
+                << " m slice\n";
+    t.fill = coupling::fillRegion(t.region, fs);
+
+    // The grains start with the SPH velocity field at their centres.
+    const std::vector<Vec3> v = coupling::interpolateVelocity(cloud, velocity, t.slip.mobilised, 2.0 * h,
+                                                              t.fill.grains.position);
+    for (std::size_t i = 0; i < v.size(); ++i) t.fill.grains.velocity[i] = v[i];
+    // Mass and momentum on both sides: SPH masses are per metre of width in plane strain.
+    const double width_factor = slice3d ? 1.0 : t.slice_thickness;
+    for (const std::size_t i : t.slip.mobilised) {
+      t.sph_mass += p.mass[i] * width_factor;
+      t.sph_momentum += p.mass[i] * width_factor * p.velocity[i];
+    }
+    for (std::size_t i = 0; i < t.fill.grains.size(); ++i) {
+      t.dem_mass += t.fill.grains.mass[i];
+      t.dem_momentum += t.fill.grains.mass[i] * t.fill.grains.velocity[i];
+    }
+    const double floor_length = scene.number("transition.floor_length") > 0.0
+                                    ? scene.number("transition.floor_length")
+                                    : 3.0 * c.sph->summary["failure"]["slope_height_m"].get<double>();
+    t.slope_height = c.sph->summary["failure"]["slope_height_m"].get<double>();
+    t.ground = coupling::runoutGround(t.slip, ground, base, ground.xmax() + floor_length);
+  } catch (const coupling::TransitionError& e) {
+    c.ok = false;
+    c.error = std::string("transition: ") + e.what();
+    r.status = "error";
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return r;
+  }
+  r.particles = t.fill.grains.size();
+  const double pm = t.sph_momentum.norm();
+  c.summary["transition"] = {
+      {"sph_mobilised_mass_kg", t.sph_mass},
+      {"dem_mass_kg", t.dem_mass},
+      {"mass_ratio", t.sph_mass > 0 ? t.dem_mass / t.sph_mass : 0.0},
+      {"grains", t.fill.grains.size()},
+      {"solid_fraction", t.fill.solid_fraction},
+      {"target_solid_fraction", target_solid_fraction},
+      {"solid_density_kg_m3", t.fill.solid_density},
+      {"sph_momentum_kg_m_s", {t.sph_momentum.x(), t.sph_momentum.y(), t.sph_momentum.z()}},
+      {"dem_momentum_kg_m_s", {t.dem_momentum.x(), t.dem_momentum.y(), t.dem_momentum.z()}},
+      {"momentum_ratio", pm > 0 ? t.dem_momentum.dot(t.sph_momentum) / (pm * pm) : 1.0},
+      {"region_area_m2", t.region.area()},
+      {"slice_thickness_m", t.slice_thickness},
+      {"max_overlap_ratio", t.fill.max_overlap_ratio},
+      {"grains_outside_region", t.fill.outside},
+      {"fill_steps", t.fill.steps},
+      {"time_s", t.failure_time},
+      {"slip_surface",
+       {{"upper_exit", {t.slip.points.front().x, t.slip.points.front().y}},
+        {"lower_exit", {t.slip.points.back().x, t.slip.points.back().y}},
+        {"max_depth_m", t.slip.max_depth},
+        {"length_m", t.slip.length}}}};
+  writeWallsVtp(t.ground, t.slice_thickness, c.dir / "walls.vtp");
+  writeRegionVtp(t.region, t.slip, t.slice_thickness, c.dir / "analysis" / "mobilised_region.vtp");
+  c.transition = std::move(t);
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace landslide::app

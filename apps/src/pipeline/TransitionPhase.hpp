@@ -1,0 +1,22 @@
+#pragma once
+// The SPH->DEM hand-over (method step 5) on the live SPH state: the slip surface along the band of
+// highest plastic strain rate, the mobilised region above it, the grain fill, the grains' velocities
+// from the SPH field, and the walls the grains run out on (the failed slip plane and the ground that
+// did not move). All arithmetic is core/coupling's; this phase wires it to the scene and the outputs.
+#include "pipeline/Phase.hpp"
+
+namespace landslide::app {
+
+class TransitionPhase final : public Phase {
+ public:
+  std::string name() const override { return "transition"; }
+  PhaseRecord run(RunContext& context) override;
+};
+
+// The DEM settings of the landslide's grains from the scene's contact.* and dem.* keys; the stiffness
+// of the linear law from contact.target_overlap of a mean grain at contact.reference_speed.
+dem::DemSettings landslideDemSettings(const Scene& scene, const coupling::GrainShapeDistribution& shapes,
+                                      double solid_density);
+coupling::GrainShapeDistribution grainShapes(const Scene& scene);
+
+}  // namespace landslide::app

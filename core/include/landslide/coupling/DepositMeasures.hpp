@@ -1,0 +1,45 @@
+#pragma once
+// What a geotechnical engineer reads off a DEM deposit: the front of the continuous mass, the run-out
+// beyond the toe, the travel angle (Heim's Fahrboeschung: fall height of the crown to the tip over the
+// horizontal reach), the deposit's thickness profile and volume, and the fraction of the mass that
+// stopped on the failed slip plane (upslope of the slip surface's lower exit) rather than the floor.
+#include <vector>
+
+#include "landslide/coupling/RunoutGround.hpp"
+#include "landslide/dem/DemParticles.hpp"
+
+namespace landslide::coupling {
+
+// The front: walking the grains by x, the continuous mass ends at the first gap wider than `gap`
+// (grains bouncing ahead of it are counted as detached).
+struct DepositFront {
+  double x = 0.0;
+  std::size_t detached = 0;
+};
+DepositFront depositFront(const dem::DemParticles& p, double gap);
+
+struct DepositProfile {
+  double x0 = 0.0, bin = 1.0;
+  std::vector<double> thickness;  // m above the run-out ground, per bin (0 where no grain)
+};
+
+struct DepositMeasures {
+  double front_x = 0.0;
+  double runout_distance = 0.0;   // front beyond the slip surface's lower exit (m)
+  double travel_angle_deg = 0.0;  // atan(fall height / reach), crown to tip
+  double fraction_on_slip_plane = 0.0;  // mass fraction with centre upslope of the lower exit
+  double volume = 0.0;            // bulk volume under the deposit's top surface (m^3, in the slice)
+  double max_thickness = 0.0;
+  std::size_t detached = 0;
+  DepositProfile profile;
+};
+
+// `crown` is the upper end of the slip surface (the top of the failed mass), `slice` the DEM slice
+// thickness, `bin` the profile's bin width (about a grain).
+DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& ground, const Point2& crown,
+                               double slice, double bin);
+
+double topOf(const dem::DemParticles& p, std::size_t i);
+double frontOf(const dem::DemParticles& p, std::size_t i);
+
+}  // namespace landslide::coupling

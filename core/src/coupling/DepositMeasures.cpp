@@ -1,0 +1,72 @@
+#include "landslide/coupling/DepositMeasures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "landslide/dem/ContactGeometry.hpp"
+
+namespace landslide::coupling {
+
+double topOf(const dem::DemParticles& p, std::size_t i) {
+  const dem::BodyPose pose{&p.shape[i], p.position[i], p.orientation[i].toRotationMatrix()};
+  return p.position[i].y() + dem::supportWorld(pose, Vec3::UnitY()).y();
+}
+double frontOf(const dem::DemParticles& p, std::size_t i) {
+  const dem::BodyPose pose{&p.shape[i], p.position[i], p.orientation[i].toRotationMatrix()};
+  return p.position[i].x() + dem::supportWorld(pose, Vec3::UnitX()).x();
+}
+
+DepositFront depositFront(const dem::DemParticles& p, double gap) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.position[a].x() < p.position[b].x(); });
+  DepositFront f;
+  f.x = -1e300;
+  std::size_t k = 0;
+  for (; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    const double back = 2.0 * p.position[i].x() - frontOf(p, i);
+    if (k > 0 && back > f.x + gap) break;
+    f.x = std::max(f.x, frontOf(p, i));
+  }
+  f.detached = order.size() - k;
+  return f;
+}
+
+DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& ground, const Point2& crown,
+                               double slice, double bin) {
+  DepositMeasures m;
+  const DepositFront f = depositFront(p, 2.0 * bin);
+  m.front_x = f.x;
+  m.detached = f.detached;
+  m.runout_distance = f.x - ground.lower_exit_x;
+  const double tip_y = ground.heightAt(f.x);
+  m.travel_angle_deg = std::atan2(crown.y - tip_y, f.x - crown.x) * 180.0 / M_PI;
+  double total = 0.0, on_plane = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    total += p.mass[i];
+    if (p.position[i].x() < ground.lower_exit_x) on_plane += p.mass[i];
+  }
+  m.fraction_on_slip_plane = total > 0 ? on_plane / total : 0.0;
+  // Thickness profile: the highest grain top in each bin above the run-out ground there.
+  double xlo = 1e300, xhi = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) xlo = std::min(xlo, p.position[i].x()), xhi = std::max(xhi, p.position[i].x());
+  if (p.size() == 0) return m;
+  m.profile.bin = bin;
+  m.profile.x0 = std::floor(xlo / bin) * bin;
+  const std::size_t nb = static_cast<std::size_t>(std::ceil((xhi - m.profile.x0) / bin)) + 1;
+  m.profile.thickness.assign(nb, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t b = std::min(nb - 1, static_cast<std::size_t>((p.position[i].x() - m.profile.x0) / bin));
+    const double xc = m.profile.x0 + (b + 0.5) * bin;
+    m.profile.thickness[b] = std::max(m.profile.thickness[b], topOf(p, i) - ground.heightAt(xc));
+  }
+  for (double t : m.profile.thickness) {
+    m.max_thickness = std::max(m.max_thickness, t);
+    m.volume += std::max(0.0, t) * bin * slice;
+  }
+  return m;
+}
+
+}  // namespace landslide::coupling
