@@ -3,6 +3,7 @@ add_library(landslide_app STATIC
   src/AnalyzeCommand.cpp
   src/AtomicFile.cpp
   src/CheckCommand.cpp
+  src/CompareCommand.cpp
   src/DemScene.cpp
   src/DemSceneRunner.cpp
   src/DemVtuWriter.cpp

@@ -45,7 +45,14 @@ struct AnalyzeOptions {
   bool force = false;
 };
 
+struct CompareOptions {
+  std::string run, reference;
+  bool make_reference = false;
+  bool force = false;
+};
+
 int runCommand(const RunOptions& o);
+int compareCommand(const CompareOptions& o);
 int analyzeCommand(const AnalyzeOptions& o);
 int criticalCohesionCommand(const SearchOptions& o);
 int factorOfSafetyCommand(const SearchOptions& o);

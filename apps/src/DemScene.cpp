@@ -69,6 +69,22 @@ void appendDemProblems(const Scene& s, const std::function<std::string(const std
   }
 }
 
+void applyContactKeys(const Scene& s, dem::DemSettings& st) {
+  const auto str = [&](const char* k) { return std::get<std::string>(s.value(k)); };
+  st.normal_law = str("contact.normal");
+  st.tangential_law = str("contact.tangential");
+  st.rolling_law = str("contact.rolling");
+  auto& c = st.contact;
+  c.youngs_modulus = s.number("contact.youngs_modulus");
+  c.poisson_ratio = s.number("contact.poisson_ratio");
+  c.restitution = s.number("contact.restitution");
+  c.friction = s.number("contact.friction");
+  c.rolling_friction = s.number("contact.rolling_friction");
+  c.tangential_stiffness_ratio = s.number("contact.tangential_stiffness_ratio");
+  st.wall_friction = s.number("contact.wall_friction");
+  st.wall_rolling_friction = c.rolling_friction;
+}
+
 DemScene demSceneFrom(const Scene& s, const std::filesystem::path& scene_file) {
   DemScene out;
   const auto str = [&](const char* k) { return std::get<std::string>(s.value(k)); };
@@ -94,18 +110,8 @@ DemScene demSceneFrom(const Scene& s, const std::filesystem::path& scene_file) {
   }
 
   auto& st = out.settings;
-  st.normal_law = str("contact.normal");
-  st.tangential_law = str("contact.tangential");
-  st.rolling_law = str("contact.rolling");
+  applyContactKeys(s, st);
   auto& c = st.contact;
-  c.youngs_modulus = s.number("contact.youngs_modulus");
-  c.poisson_ratio = s.number("contact.poisson_ratio");
-  c.restitution = s.number("contact.restitution");
-  c.friction = s.number("contact.friction");
-  c.rolling_friction = s.number("contact.rolling_friction");
-  c.tangential_stiffness_ratio = s.number("contact.tangential_stiffness_ratio");
-  st.wall_friction = s.number("contact.wall_friction");
-  st.wall_rolling_friction = c.rolling_friction;
   st.gravity = Vec3(0.0, -out.gravity, 0.0);
   const double g = std::max(out.gravity, 1e-3);
   const double height = out.setup == "incline" ? out.incline_length * std::sin(out.incline_angle_deg * M_PI / 180)

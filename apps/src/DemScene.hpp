@@ -26,6 +26,9 @@ struct DemScene {
 };
 
 bool isDemScene(const Scene& scene);
+// The contact.* keys (laws, modulus, restitution, friction, rolling) into DEM settings: a DEM scene's
+// and the landslide's grains read them alike.
+void applyContactKeys(const Scene& scene, dem::DemSettings& settings);
 // `scene_file` locates walls.mesh when it is relative.
 DemScene demSceneFrom(const Scene& scene, const std::filesystem::path& scene_file);
 // Problems across DEM keys (Scene::parse reports them with the others); `where` names a key's line.

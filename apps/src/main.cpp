@@ -61,6 +61,15 @@ int main(int argc, char** argv) {
   an_cmd->add_option("--out", an.out, "Output directory (default RUN/analysis)");
   an_cmd->add_flag("--force", an.force, "Overwrite an earlier analysis");
 
+  CompareOptions cmp;
+  auto* cmp_cmd = app.add_subcommand("compare", "Compare a landslide deposit with a stored reference (exit 0 when "
+                                                "every difference is within the reference's tolerances, 1 when not)");
+  cmp_cmd->add_option("run", cmp.run, "Directory of a landslide run")->required();
+  cmp_cmd->add_option("reference", cmp.reference, "Reference directory (reference.json + deposit_profile.csv)")
+      ->required();
+  cmp_cmd->add_flag("--make-reference", cmp.make_reference, "Write REFERENCE from RUN instead of comparing");
+  cmp_cmd->add_flag("--force", cmp.force, "With --make-reference: overwrite an existing reference");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -72,6 +81,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return checkCommand(check_scene, check_sets);
     if (*lem_cmd) return lemCommand(lem);
     if (*an_cmd) return analyzeCommand(an);
+    if (*cmp_cmd) return compareCommand(cmp);
     if (*cc_cmd) return criticalCohesionCommand(cc);
     if (*fos_cmd) return factorOfSafetyCommand(fos);
   } catch (const std::exception& e) {

@@ -45,16 +45,18 @@ transition:
   aspect_ratio_c_max: 0.8
   blockiness: 2.0        # ellipsoids: the paper's "fairly rounded" grains
 # Grain contacts: linear spring-dashpot, stiffness from a 2% peak overlap of a mean grain at 5 m/s
-# (soft against rock, as DEM practice allows: it sets the time step, not the run-out). Friction
-# tan(20 deg) ~ 0.36 between grains and on the slip plane, with rolling resistance for the
-# rounded grains.
+# (soft against rock, as DEM practice allows: it sets the time step, not the run-out). Grain friction
+# 0.2: an assembly of such grains has a bulk friction angle well above the grain's (interlocking), so
+# tan(20 deg) = 0.36 per contact would make the soil far stronger than phi = 20 deg; 0.2 on the slip
+# plane too, and a little rolling resistance for the rounded grains. Not yet calibrated against an
+# angle of repose (see the closing note of the pipeline issue).
 contact:
   normal: linear
   tangential: linear
   rolling: elastic_plastic
-  friction: 0.36
-  wall_friction: 0.36
-  rolling_friction: 0.1
+  friction: 0.2
+  wall_friction: 0.2
+  rolling_friction: 0.05
   restitution: 0.3
   reference_speed: 5.0
   target_overlap: 0.02

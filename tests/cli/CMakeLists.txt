@@ -6,6 +6,7 @@ add_executable(cli_tests
   DemRestartTest.cpp
   DemSceneTest.cpp
   DiskFullTest.cpp
+  LandslideTest.cpp
   LemCommandTest.cpp
   NumericalFailureTest.cpp
   RestartTest.cpp

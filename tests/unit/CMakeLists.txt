@@ -1,5 +1,6 @@
 add_executable(unit_tests
   ContactCalibrationTest.cpp
+  CouplingTest.cpp
   DemContactGeometryTest.cpp
   DruckerPragerTest.cpp
   KernelTest.cpp

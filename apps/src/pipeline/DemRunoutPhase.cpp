@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -23,15 +24,18 @@ double meanSpeed(const dem::DemParticles& p) {
   for (std::size_t i = 0; i < p.size(); ++i) m += p.mass[i], mv += p.mass[i] * p.velocity[i].norm();
   return m > 0 ? mv / m : 0.0;
 }
-// The largest speed of the front over `window` (s), from the sampled front positions.
-double frontSpeedMax(const std::vector<std::pair<double, double>>& f, double window, double until) {
-  double best = 0.0;
-  for (std::size_t i = 0, j = 0; i < f.size() && f[i].first <= until; ++i) {
-    while (j < f.size() && f[j].first < f[i].first + window) ++j;
-    if (j >= f.size()) break;
-    best = std::max(best, (f[j].second - f[i].second) / (f[j].first - f[i].first));
-  }
-  return best;
+// The speed of the front: the mass-weighted mean speed of the leading 5% of the grains (by x). The
+// position of the gap-rule front jumps when a grain joins or leaves the continuous mass, so its time
+// derivative is no speed; the front material's own speed is what the paper quotes (Figure 6a).
+double frontSpeed(const dem::DemParticles& p) {
+  std::vector<std::size_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const std::size_t k = std::max<std::size_t>(1, p.size() / 20);
+  std::partial_sort(order.begin(), order.begin() + k, order.end(),
+                    [&](std::size_t a, std::size_t b) { return p.position[a].x() > p.position[b].x(); });
+  double m = 0.0, mv = 0.0;
+  for (std::size_t j = 0; j < k; ++j) m += p.mass[order[j]], mv += p.mass[order[j]] * p.velocity[order[j]].norm();
+  return m > 0 ? mv / m : 0.0;
 }
 }  // namespace
 
@@ -83,7 +87,10 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
       const double fx = coupling::depositFront(s.particles(), 2.0 * d_mean).x;
       const double v = meanSpeed(s.particles());
       a.front.push_back({s.time(), fx});
-      history << t0 + s.time() << "," << s.time() << "," << s.kineticEnergy() << "," << v << "," << fx << ","
+      const double vf = frontSpeed(s.particles());
+      a.front_speed_max = std::max(a.front_speed_max, vf);
+      if (s.time() <= 1.0) a.front_speed_initial = std::max(a.front_speed_initial, vf);
+      history << t0 + s.time() << "," << s.time() << "," << s.kineticEnergy() << "," << v << "," << fx << "," << frontSpeed(s.particles()) << ","
               << s.diagnostics().pair_contacts << "," << s.diagnostics().wall_contacts << ","
               << s.diagnostics().max_overlap_ratio << "\n";
       if (!have_4s && s.time() >= 4.0) {
@@ -122,13 +129,11 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
     r.status = "numerical_failure";
   }
   writeFileAtomically(c.dir / "dem_history.csv",
-                      "time_s,time_after_failure_s,kinetic_energy_J,mean_speed_m_s,front_m,pair_contacts,"
+                      "time_s,time_after_failure_s,kinetic_energy_J,mean_speed_m_s,front_m,front_speed_m_s,pair_contacts,"
                       "wall_contacts,max_overlap_ratio\n" + history.str());
   a.grains = solver.particles();
   a.figure_states.push_back({t0 + solver.time(), solver.particles()});
   a.duration = solver.time();
-  a.front_speed_max = frontSpeedMax(a.front, 0.25, 1e30);
-  a.front_speed_initial = frontSpeedMax(a.front, 0.25, 1.0);
   if (!have_4s) a.mean_speed_at_4s = 0.0;
   r.end_time_s = t0 + solver.time();
   if (c.ok) r.status = a.at_rest ? "at_rest" : "time_limit";

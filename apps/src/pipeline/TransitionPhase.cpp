@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "DemScene.hpp"
 #include "LandslideOutputs.hpp"
 #include "landslide/coupling/MobilisedRegion.hpp"
 #include "landslide/coupling/VelocityMap.hpp"
@@ -26,19 +27,8 @@ coupling::GrainShapeDistribution grainShapes(const Scene& s) {
 dem::DemSettings landslideDemSettings(const Scene& s, const coupling::GrainShapeDistribution& shapes,
                                       double solid_density) {
   dem::DemSettings st;
-  const auto str = [&](const char* k) { return std::get<std::string>(s.value(k)); };
-  st.normal_law = str("contact.normal");
-  st.tangential_law = str("contact.tangential");
-  st.rolling_law = str("contact.rolling");
+  applyContactKeys(s, st);
   auto& c = st.contact;
-  c.youngs_modulus = s.number("contact.youngs_modulus");
-  c.poisson_ratio = s.number("contact.poisson_ratio");
-  c.restitution = s.number("contact.restitution");
-  c.friction = s.number("contact.friction");
-  c.rolling_friction = s.number("contact.rolling_friction");
-  c.tangential_stiffness_ratio = s.number("contact.tangential_stiffness_ratio");
-  st.wall_friction = s.number("contact.wall_friction");
-  st.wall_rolling_friction = c.rolling_friction;
   const double g = s.number("loading.gravity");
   st.gravity = Vec3(0.0, -g, 0.0);
   const double v_mean = shapes.meanVolume();
@@ -90,6 +80,7 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
     t.slip = coupling::findSlipSurface(cloud, rate, ss);
     const coupling::HeightField ground = coupling::groundSurface(cloud, dx, dx);
     const double base = scene.number("geometry.base");
+    coupling::followBase(t.slip, cloud, ground, base, dx);
     t.region = coupling::mobilisedRegion(t.slip, ground, base, dx);
 
     const coupling::GrainShapeDistribution shapes = grainShapes(scene);

@@ -22,12 +22,14 @@ DepositFront depositFront(const dem::DemParticles& p, double gap) {
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.position[a].x() < p.position[b].x(); });
   DepositFront f;
-  f.x = -1e300;
-  std::size_t k = 0;
-  for (; k < order.size(); ++k) {
+  if (order.empty()) return f;
+  // From the median grain forward: grains left behind upslope do not cut the mass short.
+  std::size_t k = order.size() / 2;
+  f.x = frontOf(p, order[k]);
+  for (++k; k < order.size(); ++k) {
     const std::size_t i = order[k];
     const double back = 2.0 * p.position[i].x() - frontOf(p, i);
-    if (k > 0 && back > f.x + gap) break;
+    if (back > f.x + gap) break;
     f.x = std::max(f.x, frontOf(p, i));
   }
   f.detached = order.size() - k;

@@ -70,27 +70,41 @@ GrainFill fillRegion(const Polygon2& region, const GrainFillSettings& st) {
                           " m^2) is too small for grains of major axis up to " +
                           std::to_string(st.shapes.major_axis_max) + " m");
 
-  // Lattice sites at least half a pitch inside the region; shrink the pitch until there are enough.
+  // Lattice sites at least 0.4 pitch inside the region (a shrunk grain fits); shrink the pitch until
+  // there are enough.
   std::mt19937 rng(st.seed);
   std::uniform_real_distribution<double> jitter(-0.1, 0.1);
   std::vector<Vec3> sites;
   double pitch = std::cbrt(out.region_volume / static_cast<double>(wanted));
-  for (int attempt = 0; attempt < 60; ++attempt) {
+  // The lattice is never finer than half the smallest grain's major axis (grains start shrunk).
+  const double finest = 0.5 * st.shapes.major_axis_min;
+  pitch = std::max(pitch, finest);
+  for (int attempt = 0; attempt < 60 && pitch >= finest; ++attempt) {
     sites.clear();
     const int nz = std::max(1, static_cast<int>(std::lround(W / pitch)));
     const double pz = W / nz;
     for (double y = region.ymin() + 0.5 * pitch; y < region.ymax(); y += pitch)
       for (double x = region.xmin() + 0.5 * pitch; x < region.xmax(); x += pitch) {
-        if (!region.contains(x, y) || region.distanceToBoundary(x, y) < 0.5 * pitch) continue;
+        if (!region.contains(x, y) || region.distanceToBoundary(x, y) < 0.4 * pitch) continue;
         for (int k = 0; k < nz; ++k) sites.push_back(Vec3(x, y, (k + 0.5) * pz));
       }
     if (sites.size() >= wanted) break;
+    if (pitch * 0.96 < finest) break;
     pitch *= 0.96;
   }
   if (sites.empty())
     throw TransitionError("no grain fits inside the mobilised region (" + std::to_string(out.region_area) +
                           " m^2): grains of major axis up to " + std::to_string(st.shapes.major_axis_max) +
                           " m are too large for it");
+  // A region thinner than the smallest grain cannot hold one at full size.
+  const double half_thickness = 0.5 * st.shapes.major_axis_min * st.shapes.aspect_c_min;
+  const bool any_fits = std::any_of(sites.begin(), sites.end(), [&](const Vec3& c) {
+    return region.distanceToBoundary(c.x(), c.y()) >= half_thickness;
+  });
+  if (!any_fits)
+    throw TransitionError("the mobilised region (" + std::to_string(out.region_area) +
+                          " m^2) is too thin for grains of major axis " + std::to_string(st.shapes.major_axis_min) +
+                          " m and more: no grain fits inside it at full size");
   out.lattice_pitch = pitch;
   std::shuffle(sites.begin(), sites.end(), rng);
   sites.resize(std::min(sites.size(), wanted));

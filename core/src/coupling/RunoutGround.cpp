@@ -5,16 +5,7 @@
 
 namespace landslide::coupling {
 
-double RunoutGround::heightAt(double x) const {
-  if (x <= profile.front().x) return profile.front().y;
-  for (std::size_t i = 1; i < profile.size(); ++i)
-    if (x <= profile[i].x) {
-      const double span = profile[i].x - profile[i - 1].x;
-      const double t = span > 0 ? (x - profile[i - 1].x) / span : 0.0;
-      return profile[i - 1].y + t * (profile[i].y - profile[i - 1].y);
-    }
-  return profile.back().y;
-}
+double RunoutGround::heightAt(double x) const { return polylineHeightAt(profile, x); }
 
 RunoutGround runoutGround(const SlipSurface& slip, const HeightField& ground, double base, double floor_end) {
   RunoutGround g;

@@ -148,7 +148,7 @@ std::vector<double> smoothField(const ParticleCloud& c, const std::vector<double
 
 }  // namespace
 
-double SlipSurface::heightAt(double x) const {
+double polylineHeightAt(const std::vector<Point2>& points, double x) {
   if (points.empty()) return 0.0;
   if (x <= points.front().x) return points.front().y;
   for (std::size_t i = 1; i < points.size(); ++i)
@@ -158,6 +158,46 @@ double SlipSurface::heightAt(double x) const {
       return points[i - 1].y + t * (points[i].y - points[i - 1].y);
     }
   return points.back().y;
+}
+
+double SlipSurface::heightAt(double x) const { return polylineHeightAt(points, x); }
+
+namespace {
+void findMobilised(SlipSurface& out, const ParticleCloud& cloud) {
+  out.mobilised.clear();
+  out.mobilised_volume = out.mobilised_mass = 0.0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (cloud.x[i] >= out.points.front().x && cloud.x[i] <= out.points.back().x &&
+        cloud.y[i] > out.heightAt(cloud.x[i])) {
+      out.mobilised.push_back(i);
+      out.mobilised_volume += cloud.volume[i];
+      if (i < cloud.mass.size()) out.mobilised_mass += cloud.mass[i];
+    }
+}
+}  // namespace
+
+void followBase(SlipSurface& s, const ParticleCloud& cloud, const HeightField& ground, double base, double tol) {
+  if (!s.found || s.points.size() < 2) return;
+  const double step = 0.25 * ground.bin;
+  auto onBase = [&](const Point2& p) { return p.y - base <= tol && ground.at(p.x) - base > tol; };
+  bool changed = false;
+  if (onBase(s.points.back())) {
+    double x = s.points.back().x;
+    while (x < ground.xmax() && ground.at(x) - base > tol) x += step;
+    s.points.push_back({x, base});
+    changed = true;
+  }
+  if (onBase(s.points.front())) {
+    double x = s.points.front().x;
+    while (x > ground.xmin() && ground.at(x) - base > tol) x -= step;
+    s.points.insert(s.points.begin(), {x, base});
+    changed = true;
+  }
+  if (!changed) return;
+  s.length = 0.0;
+  for (std::size_t i = 1; i < s.points.size(); ++i)
+    s.length += std::hypot(s.points[i].x - s.points[i - 1].x, s.points[i].y - s.points[i - 1].y);
+  findMobilised(s, cloud);
 }
 
 SlipSurface findSlipSurface(const ParticleCloud& cloud, const std::vector<double>& field,
@@ -268,13 +308,7 @@ SlipSurface findSlipSurface(const ParticleCloud& cloud, const std::vector<double
     out.yc = curve.cy;
     out.radius = curve.r;
   }
-  for (std::size_t i = 0; i < n; ++i)
-    if (cloud.x[i] >= out.points.front().x && cloud.x[i] <= out.points.back().x &&
-        cloud.y[i] > out.heightAt(cloud.x[i])) {
-      out.mobilised.push_back(i);
-      out.mobilised_volume += cloud.volume[i];
-      if (i < cloud.mass.size()) out.mobilised_mass += cloud.mass[i];
-    }
+  findMobilised(out, cloud);
   return out;
 }
 

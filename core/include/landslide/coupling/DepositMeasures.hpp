@@ -10,8 +10,8 @@
 
 namespace landslide::coupling {
 
-// The front: walking the grains by x, the continuous mass ends at the first gap wider than `gap`
-// (grains bouncing ahead of it are counted as detached).
+// The front: walking the grains by x from the median grain forward, the continuous mass ends at the
+// first gap wider than `gap` (grains bouncing ahead of it are counted as detached).
 struct DepositFront {
   double x = 0.0;
   std::size_t detached = 0;

@@ -27,6 +27,9 @@ struct Point2 {
   double x = 0.0, y = 0.0;
 };
 
+// y(x) of a polyline with increasing x: linear between points, clamped beyond its ends.
+double polylineHeightAt(const std::vector<Point2>& points, double x);
+
 struct SlipSurface {
   bool found = false;
   std::vector<Point2> points;  // x increasing, from one exit at the free surface to the other
@@ -42,6 +45,12 @@ struct SlipSurface {
   // The surface as y(x) (linear between points; clamped beyond its ends).
   double heightAt(double x) const;
 };
+
+// Where an end of the slip surface stops on the base of the soil (the fitted circle would dip below
+// it), the surface follows the base until the free surface meets it (the toe), as limit equilibrium
+// takes it (LimitEquilibrium); the mobilised particles are found again. `tolerance` about a spacing.
+void followBase(SlipSurface& slip, const ParticleCloud& cloud, const HeightField& ground, double base,
+                double tolerance);
 
 SlipSurface findSlipSurface(const ParticleCloud& cloud, const std::vector<double>& field,
                             const SlipSurfaceSettings& settings);
