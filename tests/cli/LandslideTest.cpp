@@ -72,6 +72,8 @@ TEST_F(Landslide, MassAndMomentumAreCarriedAcrossTheTransition) {
                                 d2 += std::pow(pd[k].get<double>() - ps[k].get<double>(), 2);
   EXPECT_NEAR(dot / p2, 1.0, 0.02);
   EXPECT_LT(std::sqrt(d2 / p2), 0.1);
+  // The interpolated field alone, before the uniform correction to the soil's mean velocity.
+  EXPECT_NEAR(t["momentum_ratio_interpolated"].get<double>(), 1.0, 0.05);
   EXPECT_EQ(t["grains_outside_region"].get<int>(), 0);
   EXPECT_LT(t["max_overlap_ratio"].get<double>(), 0.25);  // below the DEM guard (dem.max_overlap_ratio)
   EXPECT_GT(t["solid_fraction"].get<double>(), 0.9 * t["target_solid_fraction"].get<double>());

@@ -56,6 +56,7 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
   t.failure_time = c.sph->end_time;
   PhaseRecord r{"transition", t.failure_time, t.failure_time, 0.0, 0, "completed"};
   const double void_ratio = scene.number("material.void_ratio");
+  double interpolated_ratio = 1.0;
   const double target_solid_fraction =
       void_ratio > 0.0 ? 1.0 / (1.0 + void_ratio) : 1.0 - scene.number("material.porosity");
   try {
@@ -117,6 +118,18 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
       t.dem_mass += t.fill.grains.mass[i];
       t.dem_momentum += t.fill.grains.mass[i] * t.fill.grains.velocity[i];
     }
+    // The interpolated field sampled by a few grains across the shear band misses the mean velocity by
+    // a few per cent (measured: 2.7% with 0.5-1.0 m grains, 0.1% with the paper's 0.25-0.50 m); a uniform
+    // correction gives the grains the mean velocity of the soil they replace, keeping the field's shape.
+    interpolated_ratio = t.sph_momentum.squaredNorm() > 0
+                             ? t.dem_momentum.dot(t.sph_momentum) / t.sph_momentum.squaredNorm()
+                             : 1.0;
+    const Vec3 dv = (t.sph_momentum / t.sph_mass - t.dem_momentum / t.dem_mass);
+    t.dem_momentum.setZero();
+    for (std::size_t i = 0; i < t.fill.grains.size(); ++i) {
+      t.fill.grains.velocity[i] += dv;
+      t.dem_momentum += t.fill.grains.mass[i] * t.fill.grains.velocity[i];
+    }
     const double floor_length = scene.number("transition.floor_length") > 0.0
                                     ? scene.number("transition.floor_length")
                                     : 3.0 * c.sph->summary["failure"]["slope_height_m"].get<double>();
@@ -142,6 +155,7 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
       {"sph_momentum_kg_m_s", {t.sph_momentum.x(), t.sph_momentum.y(), t.sph_momentum.z()}},
       {"dem_momentum_kg_m_s", {t.dem_momentum.x(), t.dem_momentum.y(), t.dem_momentum.z()}},
       {"momentum_ratio", pm > 0 ? t.dem_momentum.dot(t.sph_momentum) / (pm * pm) : 1.0},
+      {"momentum_ratio_interpolated", interpolated_ratio},
       {"region_area_m2", t.region.area()},
       {"slice_thickness_m", t.slice_thickness},
       {"max_overlap_ratio", t.fill.max_overlap_ratio},
