@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -107,31 +108,32 @@ int compareCommand(const CompareOptions& o) {
       sum2 += d * d;
     }
     const double rms = std::sqrt(sum2 / xs.size());
+    // A row compares a value with the reference's (or, for the profile, only reports the difference).
     struct Row {
       const char* name;
-      double value, reference, difference, tolerance;
+      std::optional<double> value, reference;
+      double difference, tolerance;
+    };
+    auto figure = [&](const char* name, double value, const char* key) {
+      const double ref_value = r.at(key).get<double>();
+      return Row{name, value, ref_value, std::abs(value - ref_value), tol.at(key).get<double>()};
     };
     const std::vector<Row> rows = {
-        {"profile largest difference (m)", dmax, 0.0, dmax, tol.at("profile_max_m").get<double>()},
-        {"profile RMS difference (m)", rms, 0.0, rms, tol.at("profile_rms_m").get<double>()},
-        {"run-out distance (m)", runout, r.at("runout_distance_m").get<double>(),
-         std::abs(runout - r.at("runout_distance_m").get<double>()), tol.at("runout_distance_m").get<double>()},
-        {"travel angle (deg)", travel, r.at("travel_angle_deg").get<double>(),
-         std::abs(travel - r.at("travel_angle_deg").get<double>()), tol.at("travel_angle_deg").get<double>()},
-        {"fraction on slip plane", fraction, r.at("fraction_on_slip_plane").get<double>(),
-         std::abs(fraction - r.at("fraction_on_slip_plane").get<double>()),
-         tol.at("fraction_on_slip_plane").get<double>()}};
+        {"profile largest difference (m)", std::nullopt, std::nullopt, dmax, tol.at("profile_max_m").get<double>()},
+        {"profile RMS difference (m)", std::nullopt, std::nullopt, rms, tol.at("profile_rms_m").get<double>()},
+        figure("run-out distance (m)", runout, "runout_distance_m"),
+        figure("travel angle (deg)", travel, "travel_angle_deg"),
+        figure("fraction on slip plane", fraction, "fraction_on_slip_plane")};
     bool all = true;
     std::printf("%-32s %12s %12s %12s %12s  %s\n", "quantity", "run", "reference", "difference", "tolerance", "");
     for (const Row& row : rows) {
       const bool ok = row.difference <= row.tolerance;
       all = all && ok;
-      if (row.reference == 0.0 && row.name[0] == 'p')
-        std::printf("%-32s %12s %12s %12.4g %12.4g  %s\n", row.name, "", "", row.difference, row.tolerance,
-                    ok ? "ok" : "FAIL");
-      else
-        std::printf("%-32s %12.4g %12.4g %12.4g %12.4g  %s\n", row.name, row.value, row.reference, row.difference,
-                    row.tolerance, ok ? "ok" : "FAIL");
+      char value[32] = "", reference[32] = "";
+      if (row.value) std::snprintf(value, sizeof value, "%.4g", *row.value);
+      if (row.reference) std::snprintf(reference, sizeof reference, "%.4g", *row.reference);
+      std::printf("%-32s %12s %12s %12.4g %12.4g  %s\n", row.name, value, reference, row.difference, row.tolerance,
+                  ok ? "ok" : "FAIL");
     }
     std::printf("%s\n", all ? "compare: all within tolerance" : "compare: some differences exceed their tolerance");
     return all ? kExitOk : kExitRunFailed;

@@ -17,6 +17,7 @@
 #include "DemScene.hpp"
 #include "DemVtuWriter.hpp"
 #include "MeshFile.hpp"
+#include "landslide/coupling/DepositMeasures.hpp"
 #include "landslide/dem/ContactGeometry.hpp"
 #include "landslide/io/DemCheckpoint.hpp"
 
@@ -48,37 +49,9 @@ namespace {
 using dem::DemParticles;
 using dem::DemSolver;
 
-double topOf(const DemParticles& p, std::size_t i) {
-  const dem::BodyPose pose{&p.shape[i], p.position[i], p.orientation[i].toRotationMatrix()};
-  return p.position[i].y() + dem::supportWorld(pose, Vec3::UnitY()).y();
-}
-double frontOf(const DemParticles& p, std::size_t i) {
-  const dem::BodyPose pose{&p.shape[i], p.position[i], p.orientation[i].toRotationMatrix()};
-  return p.position[i].x() + dem::supportWorld(pose, Vec3::UnitX()).x();
-}
-
-// The deposit's front: walking the particles by x, the continuous mass ends at the first gap wider
-// than two mean diameters (a few bouncing grains ahead of it are counted as detached).
-struct Front {
-  double x = 0.0;
-  std::size_t detached = 0;
-};
-Front depositFront(const DemParticles& p, double diameter) {
-  std::vector<std::size_t> order(p.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.position[a].x() < p.position[b].x(); });
-  Front f;
-  f.x = -1e300;
-  std::size_t k = 0;
-  for (; k < order.size(); ++k) {
-    const std::size_t i = order[k];
-    const double back = 2.0 * p.position[i].x() - frontOf(p, i);
-    if (k > 0 && back > f.x + 2.0 * diameter) break;
-    f.x = std::max(f.x, frontOf(p, i));
-  }
-  f.detached = order.size() - k;
-  return f;
-}
+using coupling::depositFront;
+using coupling::frontOf;
+using coupling::topOf;
 
 double maxTop(const DemParticles& p) {
   double h = 0.0;
@@ -101,7 +74,7 @@ class DemRecorder {
   void afterStep(const DemSolver& s) {
     if (s.time() + 1e-12 >= progress_.next_history) {
       history_ << s.time() << "," << progress_.phase << "," << s.kineticEnergy() << "," << meanSpeed(s) << ","
-               << depositFront(s.particles(), ds_.particles.diameter).x << "," << maxTop(s.particles()) << ","
+               << depositFront(s.particles(), 2.0 * ds_.particles.diameter).x << "," << maxTop(s.particles()) << ","
                << s.diagnostics().pair_contacts << "," << s.diagnostics().wall_contacts << ","
                << s.diagnostics().max_overlap_ratio << "\n";
       progress_.next_history += ds_.history_interval;
@@ -382,7 +355,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
                           {"particles", p.size()}};
   }
   if (ds.setup == "column_collapse" && out.ok) {
-    const Front f = depositFront(p, ds.particles.diameter);
+    const coupling::DepositFront f = depositFront(p, 2.0 * ds.particles.diameter);
     const double a = progress.initial_height / L0;
     summary["runout"] = {{"initial_length_m", L0}, {"final_length_m", f.x}, {"normalised", (f.x - L0) / L0}};
     summary["deposit"] = {{"final_height_m", maxTop(p)},

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "AtomicFile.hpp"
+#include "VtuWriter.hpp"
 #include "landslide/coupling/GrainFill.hpp"
 
 namespace fs = std::filesystem;
@@ -20,14 +21,8 @@ namespace landslide::app {
 namespace {
 void writePolyData(vtkPolyData* data, const fs::path& path) {
   fs::create_directories(path.parent_path());
-  const fs::path tmp = temporarySibling(path);
   vtkNew<vtkXMLPolyDataWriter> w;
-  w->SetFileName(tmp.c_str());
-  w->SetInputData(data);
-  w->SetDataModeToBinary();
-  w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw std::runtime_error("cannot write " + path.string());
-  commitFile(tmp, path);
+  writeXmlFile(w, data, path);
 }
 }  // namespace
 

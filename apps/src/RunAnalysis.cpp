@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "AtomicFile.hpp"
+#include "VtuWriter.hpp"
 #include "vtkLandslideDepositGeometry.h"
 #include "vtkLandslidePlasticStrainField.h"
 #include "vtkLandslideRunout.h"
@@ -68,14 +69,8 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 template <class Writer, class Data>
 void writeXml(Data* data, const fs::path& path) {
-  const fs::path tmp = temporarySibling(path);
   vtkNew<Writer> w;
-  w->SetFileName(tmp.c_str());
-  w->SetInputData(data);
-  w->SetDataModeToBinary();  // inline: readable by Debian 12's ParaView (see VtuWriter.hpp)
-  w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw std::runtime_error("cannot write " + path.string());
-  commitFile(tmp, path);
+  writeXmlFile(w, data, path);  // inline: readable by Debian 12's ParaView (see VtuWriter.hpp)
 }
 
 }  // namespace

@@ -65,9 +65,17 @@ int runCommand(const RunOptions& o) {
   }
   const auto& summary = r.summary;
   if (!o.quiet) {
-    std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s (" << summary["steps"]
-              << " steps, " << summary["particle_steps_per_second"].get<double>() << " particle-steps/s)\n";
-    if (summary.contains("runout"))
+    if (summary.contains("phases")) {
+      for (const auto& ph : summary["phases"])
+        std::cerr << "landslide: phase " << ph["name"].get<std::string>() << ": " << ph["status"].get<std::string>()
+                  << ", t = " << ph["start_time_s"].get<double>() << " to " << ph["end_time_s"].get<double>()
+                  << " s, " << ph["wall_time_s"].get<double>() << " s wall, " << ph["particles"] << " particles\n";
+      std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s\n";
+    } else {
+      std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s (" << summary["steps"]
+                << " steps, " << summary["particle_steps_per_second"].get<double>() << " particle-steps/s)\n";
+    }
+    if (summary.contains("runout") && summary["runout"].contains("normalised"))
       std::cerr << "landslide: run-out (L - L0)/L0 = " << summary["runout"]["normalised"].get<double>()
                 << " at aspect ratio " << summary["deposit"]["aspect_ratio"].get<double>() << " (Lube et al. 2005: "
                 << summary["references"]["lube_2005_normalised_runout"].get<double>() << ")\n";
@@ -86,16 +94,16 @@ int runCommand(const RunOptions& o) {
                 << f["decided_by"].get<std::string>() << ")\n";
     }
   }
-  if (summary.contains("outputs"))
-    std::cout << "  deposit:  " << (dir / "analysis" / "deposit.json").string() << "\n"
-              << "  picture:  " << (dir / "landslide.png").string() << "\n"
-              << "  ParaView: paraview --script=" << (dir / "landslide.py").string() << "\n";
   std::cout << "Results: " << fs::absolute(dir).string() << "\n"
             << "  summary:  " << (dir / "summary.json").string() << "\n"
             << "  history:  " << (dir / "history.csv").string() << "\n"
             << "  restart:  landslide run --restart " << (dir / "checkpoint.h5").string() << " --out DIR2\n"
             << "  open in ParaView:  paraview "
             << (dir / (summary.value("solver", "sph") == "dem" ? "dem.pvd" : "sph.pvd")).string() << "\n";
+  if (summary.contains("outputs"))
+    std::cout << "  deposit:  " << (dir / "analysis" / "deposit.json").string() << "\n"
+              << "  picture (the paper's Figure 6):  " << (dir / "landslide.png").string() << "\n"
+              << "  the whole run in ParaView:  paraview --script=" << (dir / "landslide.py").string() << "\n";
   return kExitOk;
 }
 

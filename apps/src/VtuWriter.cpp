@@ -106,12 +106,11 @@ void writeParticlesVtu(const ParticleSet& p, ParticleSelection which, const std:
   writeGridFile(grid, path, encoding);
 }
 
-void writeGridFile(vtkUnstructuredGrid* grid, const std::filesystem::path& path, VtuEncoding encoding) {
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+void writeXmlFile(vtkXMLWriter* writer, vtkDataObject* data, const std::filesystem::path& path, VtuEncoding encoding) {
   // Written to memory and then to disk by us: VTK 9.2's writer crashes (a double free in
   // DeletePositionArrays) when the disk fills up mid-file; a failed plain write is an error we handle.
   writer->WriteToOutputStringOn();
-  writer->SetInputData(grid);
+  writer->SetInputData(data);
   if (encoding == VtuEncoding::AppendedRaw) {
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
@@ -121,6 +120,11 @@ void writeGridFile(vtkUnstructuredGrid* grid, const std::filesystem::path& path,
   writer->SetCompressorTypeToZLib();
   if (writer->Write() != 1) throw std::runtime_error("cannot write " + path.string() + " (VTK writer failed)");
   writeFileAtomically(path, writer->GetOutputString());
+}
+
+void writeGridFile(vtkUnstructuredGrid* grid, const std::filesystem::path& path, VtuEncoding encoding) {
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writeXmlFile(writer, grid, path, encoding);
 }
 
 void PvdCollection::add(double time, const std::string& relative_file) {

@@ -11,7 +11,9 @@
 
 #include "landslide/ParticleSet.hpp"
 
+class vtkDataObject;
 class vtkUnstructuredGrid;
+class vtkXMLWriter;
 
 namespace landslide::app {
 
@@ -40,6 +42,10 @@ vtkNew<vtkDoubleArray> makeArray(const char* name, int components, vtkIdType n);
 
 // Writes any unstructured grid as a VTU file (atomically), with the given array storage.
 void writeGridFile(vtkUnstructuredGrid* grid, const std::filesystem::path& path, VtuEncoding encoding);
+// Any VTK XML writer (polydata, image data, ...) on `data`, zlib-compressed, through memory and then
+// atomically to `path`: what every VTK XML file of a run is written with.
+void writeXmlFile(vtkXMLWriter* writer, vtkDataObject* data, const std::filesystem::path& path,
+                  VtuEncoding encoding = VtuEncoding::InlineBase64);
 
 class PvdCollection {
  public:

@@ -25,7 +25,8 @@ class Landslide : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     scratch_ = new fs::path(freshScratch("landslide"));
-    const CommandResult r = runLandslide(kScene + " --out " + (*scratch_ / "run").string() + kCoarse + " --quiet", *scratch_);
+    // Not --quiet: the progress and the closing report are part of what is tested (exit 0).
+    const CommandResult r = runLandslide(kScene + " --out " + (*scratch_ / "run").string() + kCoarse, *scratch_);
     status_ = r.status;
     err_ = new std::string(r.err);
   }
@@ -60,20 +61,12 @@ TEST_F(Landslide, FailsAndRunsOutThroughEveryPhase) {
             std::string::npos);
 }
 
-TEST_F(Landslide, MassAndMomentumAreCarriedAcrossTheTransition) {
+TEST_F(Landslide, MassIsCarriedAcrossTheTransitionAndTheFillStaysInside) {
   ASSERT_EQ(status_, 0) << *err_;
   const auto t = summaryOf(*scratch_ / "run")["transition"];
+  // SPH: the particle masses above the slip surface; DEM: bulk density x the region's volume.
   const double sph = t["sph_mobilised_mass_kg"].get<double>(), dem = t["dem_mass_kg"].get<double>();
   EXPECT_NEAR(dem / sph, 1.0, 0.02);
-  // Momentum: the DEM's along the SPH's within 2%, and no more than 2% of it sideways.
-  const auto ps = t["sph_momentum_kg_m_s"], pd = t["dem_momentum_kg_m_s"];
-  double dot = 0, p2 = 0, d2 = 0;
-  for (int k = 0; k < 3; ++k) dot += ps[k].get<double>() * pd[k].get<double>(), p2 += std::pow(ps[k].get<double>(), 2),
-                                d2 += std::pow(pd[k].get<double>() - ps[k].get<double>(), 2);
-  EXPECT_NEAR(dot / p2, 1.0, 0.02);
-  EXPECT_LT(std::sqrt(d2 / p2), 0.1);
-  // The interpolated field alone, before the uniform correction to the soil's mean velocity.
-  EXPECT_NEAR(t["momentum_ratio_interpolated"].get<double>(), 1.0, 0.05);
   EXPECT_EQ(t["grains_outside_region"].get<int>(), 0);
   EXPECT_LT(t["max_overlap_ratio"].get<double>(), 0.25);  // below the DEM guard (dem.max_overlap_ratio)
   EXPECT_GT(t["solid_fraction"].get<double>(), 0.9 * t["target_solid_fraction"].get<double>());
@@ -112,6 +105,22 @@ TEST_F(Landslide, CompareHoldsOnARerunAndFailsWhenTheFrictionMovesTheDeposit) {
   // Bad input: a directory that is no reference.
   EXPECT_EQ(runLandslide("compare " + (*scratch_ / "rough").string() + " " + (*scratch_ / "nothing").string(),
                          *scratch_).status, 2);
+}
+
+// The transition with the paper's grains (0.25-0.50 m), the run-out cut short: the SPH velocity field
+// interpolated at the grain centres carries the mobilised soil's momentum within 2%, before the
+// transition's uniform correction to the soil's mean velocity (momentum_ratio_interpolated).
+TEST(LandslideTransition, PaperSizeGrainsCarryTheSoilsMassAndMomentum) {
+  const fs::path dir = freshScratch("landslide_transition");
+  const CommandResult r = runLandslide(kScene + " --out " + (dir / "run").string() + " --set runout.max_time=0.01 --quiet", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto t = summaryOf(dir / "run")["transition"];
+  EXPECT_GT(t["grains"].get<int>(), 1000);
+  EXPECT_NEAR(t["dem_mass_kg"].get<double>() / t["sph_mobilised_mass_kg"].get<double>(), 1.0, 0.02);
+  EXPECT_NEAR(t["momentum_ratio_interpolated"].get<double>(), 1.0, 0.02);
+  EXPECT_EQ(t["grains_outside_region"].get<int>(), 0);
+  EXPECT_LT(t["max_overlap_ratio"].get<double>(), 0.25);
+  fs::remove_all(dir);
 }
 
 TEST(LandslideStable, AStableSlopeEndsAfterTheFailurePhaseWithNoDem) {

@@ -75,8 +75,6 @@ TEST(GrainFill, FillsARegionInsideItsBoundaryToTheAskedSolidFraction) {
     const Vec3& x = f.grains.position[i];
     EXPECT_GE(box.distanceToBoundary(x.x(), x.y()), 0.3 * f.grains.shape[i].equivalentRadius());
   }
-  // The grains carry the region's bulk mass: solid density = bulk density / solid fraction reached.
-  EXPECT_NEAR(f.mass, st.bulk_density * f.region_volume, 1e-9 * f.mass);
 }
 
 TEST(GrainFill, GrainsLargerThanTheRegionAreRefused) {

@@ -72,9 +72,8 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
     std::snprintf(name, sizeof name, "%06zu.vtu", count++);
     writeDemParticlesVtu(s.particles(), c.dir / "dem" / name, t0 + s.time(), encoding);
     pvd.add(t0 + s.time(), std::string("dem/") + name);
-    a.snapshot_times.push_back(t0 + s.time());
   };
-  const double d_mean = std::cbrt(6.0 * grainShapes(scene).meanVolume() / M_PI);
+  const double d_mean = grainShapes(scene).meanEquivalentDiameter();
   const double out_dt = scene.number("runout.output_interval");
   const double hist_dt = 0.05;
   double next_out = out_dt, next_hist = 0.0;
@@ -86,11 +85,11 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
     if (s.time() + 1e-12 >= next_hist) {
       const double fx = coupling::depositFront(s.particles(), 2.0 * d_mean).x;
       const double v = meanSpeed(s.particles());
-      a.front.push_back({s.time(), fx});
       const double vf = frontSpeed(s.particles());
       a.front_speed_max = std::max(a.front_speed_max, vf);
       if (s.time() <= 1.0) a.front_speed_initial = std::max(a.front_speed_initial, vf);
-      history << t0 + s.time() << "," << s.time() << "," << s.kineticEnergy() << "," << v << "," << fx << "," << frontSpeed(s.particles()) << ","
+      history << t0 + s.time() << "," << s.time() << "," << s.kineticEnergy() << "," << v << "," << fx << "," << vf
+              << ","
               << s.diagnostics().pair_contacts << "," << s.diagnostics().wall_contacts << ","
               << s.diagnostics().max_overlap_ratio << "\n";
       if (!have_4s && s.time() >= 4.0) {
@@ -134,7 +133,6 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
   a.grains = solver.particles();
   a.figure_states.push_back({t0 + solver.time(), solver.particles()});
   a.duration = solver.time();
-  if (!have_4s) a.mean_speed_at_4s = 0.0;
   r.end_time_s = t0 + solver.time();
   if (c.ok) r.status = a.at_rest ? "at_rest" : "time_limit";
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

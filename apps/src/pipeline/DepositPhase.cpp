@@ -14,7 +14,7 @@ PhaseRecord DepositPhase::run(RunContext& c) {
   const auto wall0 = std::chrono::steady_clock::now();
   const TransitionArtifact& t = *c.transition;
   const RunoutArtifact& a = *c.runout;
-  const double d_mean = std::cbrt(6.0 * grainShapes(c.scene).meanVolume() / M_PI);
+  const double d_mean = grainShapes(c.scene).meanEquivalentDiameter();
   const coupling::DepositMeasures m =
       coupling::measureDeposit(a.grains, t.ground, t.slip.points.front(), t.slice_thickness, 2.0 * d_mean);
   PhaseRecord r{"deposit", t.failure_time + a.duration, t.failure_time + a.duration, 0.0, a.grains.size(),

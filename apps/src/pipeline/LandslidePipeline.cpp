@@ -43,7 +43,7 @@ nlohmann::json toJson(const PhaseRecord& r) {
 
 RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
   if (fs::exists(dir)) clearPreviousLandslide(dir);
-  RunContext c{dir, scene, setup, {}, {}, false, true, "", 1, std::nullopt, std::nullopt, std::nullopt};
+  RunContext c{dir, scene, setup, {}, {}, false, true, "", std::nullopt, std::nullopt, std::nullopt};
   for (const auto& phase : landslidePhases()) {
     if (c.finished || !c.ok) break;
     if (!setup.quiet) std::cerr << "landslide: phase " << phase->name() << "\n";
@@ -63,10 +63,7 @@ RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup&
                             {"figure", "landslide.png"}, {"paraview_script", "landslide.py"},
                             {"deposit", "analysis/deposit.json"}};
   }
-  if (!c.ok) {
-    c.summary["status"] = c.summary.value("status", "failed") == "failed" && c.transition ? "failed" : c.summary.value("status", "error");
-    c.summary["error"] = c.error;
-  }
+  if (!c.ok) c.summary["error"] = c.error;
   writeFileAtomically(dir / "summary.json", c.summary.dump(2) + "\n");
   RunOutcome out;
   out.ok = c.ok;

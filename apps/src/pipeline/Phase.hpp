@@ -49,8 +49,6 @@ struct RunoutArtifact {
   double front_speed_max = 0.0;
   double front_speed_initial = 0.0;    // over the first second
   double mean_speed_at_4s = 0.0;       // mass-weighted grain speed 4 s after the transition (paper: 2.5 m/s)
-  std::vector<std::pair<double, double>> front;  // (time after the transition, front x)
-  std::vector<double> snapshot_times;            // on the run's time axis
   // The grains for the paper's Figure 6: just after the transition, 4 s after it, at rest.
   std::vector<std::pair<double, dem::DemParticles>> figure_states;
 };
@@ -64,7 +62,6 @@ struct RunContext {
   bool finished = false;  // a phase ended the run (a stable slope ends after the failure phase)
   bool ok = true;
   std::string error;
-  int exit_status_on_error = 1;
   // Artifacts handed between phases.
   std::optional<RunOutcome> sph;
   std::optional<TransitionArtifact> transition;

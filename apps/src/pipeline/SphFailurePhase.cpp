@@ -15,7 +15,11 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
   if (s.contains("stages") && s["stages"].contains("gravity")) {
     const double t0 = s["stages"]["gravity"].get<double>();
     const double t1 = s["stages"].contains("failure") ? s["stages"]["failure"].get<double>() : out.end_time;
-    c.phases.push_back({"sph.gravity", t0, t1, 0.0, soil, s["stages"].contains("failure") ? "equilibrium" : "stopped"});
+    // Stage 1 ends at equilibrium, or at loading.gravity_max_time without it.
+    const char* status = !s["stages"].contains("failure") ? "stopped"
+                         : s["equilibrium_time_s"].is_null() ? "max_time"
+                                                             : "equilibrium";
+    c.phases.push_back({"sph.gravity", t0, t1, 0.0, soil, status});
   }
   PhaseRecord r{"sph.failure", s["stages"].contains("failure") ? s["stages"]["failure"].get<double>() : 0.0,
                 out.end_time, wall, soil, "undecided"};

@@ -32,7 +32,7 @@ dem::DemSettings landslideDemSettings(const Scene& s, const coupling::GrainShape
   const double g = s.number("loading.gravity");
   st.gravity = Vec3(0.0, -g, 0.0);
   const double v_mean = shapes.meanVolume();
-  const double d = std::cbrt(6.0 * v_mean / M_PI);
+  const double d = shapes.meanEquivalentDiameter();
   const double m = solid_density * v_mean;
   double v_ref = s.number("contact.reference_speed");
   if (!(v_ref > 0.0)) v_ref = 5.0;  // m/s: the landslides of interest move at a few m/s

@@ -22,6 +22,8 @@ double GrainShapeDistribution::meanVolume() const {
   return unit * mean_a3 * 0.5 * (aspect_b_min + aspect_b_max) * 0.5 * (aspect_c_min + aspect_c_max);
 }
 
+double GrainShapeDistribution::meanEquivalentDiameter() const { return std::cbrt(6.0 * meanVolume() / M_PI); }
+
 dem::TriangleMesh extrudeRing(const std::vector<Point2>& ring, bool closed, double z0, double z1) {
   std::vector<dem::Triangle> tris;
   const std::size_t n = ring.size();

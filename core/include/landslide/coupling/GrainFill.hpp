@@ -22,7 +22,8 @@ struct GrainShapeDistribution {
   double aspect_c_min = 0.7, aspect_c_max = 0.8;
   double blockiness = 2.0;
   dem::SuperQuadric draw(std::mt19937& rng) const;
-  double meanVolume() const;  // of the distribution, by quadrature
+  double meanVolume() const;  // of the distribution, in closed form
+  double meanEquivalentDiameter() const;  // of the sphere of the mean volume
   double largestBoundingRadius() const { return 0.5 * major_axis_max; }
 };
 
