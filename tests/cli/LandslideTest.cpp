@@ -21,90 +21,75 @@ const std::string kCoarse = " --set transition.major_axis_min=0.5 --set transiti
 
 nlohmann::json summaryOf(const fs::path& dir) { return nlohmann::json::parse(readAll(dir / "summary.json")); }
 
-class Landslide : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    scratch_ = new fs::path(freshScratch("landslide"));
-    // Not --quiet: the progress and the closing report are part of what is tested (exit 0).
-    const CommandResult r = runLandslide(kScene + " --out " + (*scratch_ / "run").string() + kCoarse, *scratch_);
-    status_ = r.status;
-    err_ = new std::string(r.err);
-  }
-  static void TearDownTestSuite() {
-    fs::remove_all(*scratch_);
-    delete scratch_;
-    delete err_;
-  }
-  static fs::path* scratch_;
-  static std::string* err_;
-  static int status_;
-};
-fs::path* Landslide::scratch_ = nullptr;
-std::string* Landslide::err_ = nullptr;
-int Landslide::status_ = -1;
 }  // namespace
 
-TEST_F(Landslide, FailsAndRunsOutThroughEveryPhase) {
-  ASSERT_EQ(status_, 0) << *err_;
-  const auto s = summaryOf(*scratch_ / "run");
-  EXPECT_EQ(s["status"], "failed");
-  std::vector<std::string> names;
-  for (const auto& p : s["phases"]) names.push_back(p["name"]);
-  EXPECT_EQ(names, (std::vector<std::string>{"sph.gravity", "sph.failure", "transition", "dem.runout", "deposit"}));
-  for (const char* f : {"sph.pvd", "dem.pvd", "walls.vtp", "landslide.py", "analysis/deposit_profile.csv",
-                        "analysis/slip_surface.vtp"})
-    EXPECT_TRUE(fs::exists(*scratch_ / "run" / f)) << f;
-  // One time axis: the DEM starts at the failure time.
-  const double t_fail = s["failure"]["time_s"].get<double>();
-  EXPECT_NEAR(s["phases"][3]["start_time_s"].get<double>(), t_fail, 1e-12);
-  EXPECT_NE(readAll(*scratch_ / "run" / "dem.pvd").find("timestep=\"" + std::to_string(t_fail).substr(0, 4)),
-            std::string::npos);
-}
-
-TEST_F(Landslide, MassIsCarriedAcrossTheTransitionAndTheFillStaysInside) {
-  ASSERT_EQ(status_, 0) << *err_;
-  const auto t = summaryOf(*scratch_ / "run")["transition"];
-  // SPH: the particle masses above the slip surface; DEM: bulk density x the region's volume.
-  const double sph = t["sph_mobilised_mass_kg"].get<double>(), dem = t["dem_mass_kg"].get<double>();
-  EXPECT_NEAR(dem / sph, 1.0, 0.02);
-  EXPECT_EQ(t["grains_outside_region"].get<int>(), 0);
-  EXPECT_LT(t["max_overlap_ratio"].get<double>(), 0.25);  // below the DEM guard (dem.max_overlap_ratio)
-  EXPECT_GT(t["solid_fraction"].get<double>(), 0.9 * t["target_solid_fraction"].get<double>());
-}
-
-TEST_F(Landslide, DepositAgainstThePapersFigure6) {
-  ASSERT_EQ(status_, 0) << *err_;
-  const auto s = summaryOf(*scratch_ / "run");
-  // Paper: the front at about 2 m/s just after the transition. (About half of the material on the
-  // failed slip plane is not reproduced yet: 0.75 here, with uncalibrated grains; not asserted.)
-  const double fraction = s["deposit"]["fraction_on_slip_plane"].get<double>();
-  EXPECT_GT(fraction, 0.0);
-  EXPECT_LT(fraction, 1.0);
-  const double v = s["runout"]["front_speed_max_m_s"].get<double>();
-  EXPECT_GE(v, 1.0);
-  EXPECT_LE(v, 5.0);
-  EXPECT_TRUE(s["runout"]["at_rest"].get<bool>());
-  EXPECT_GT(s["runout"]["distance_m"].get<double>(), 0.0);
-}
-
-TEST_F(Landslide, CompareHoldsOnARerunAndFailsWhenTheFrictionMovesTheDeposit) {
-  ASSERT_EQ(status_, 0) << *err_;
-  const fs::path ref = *scratch_ / "reference";
-  ASSERT_EQ(runLandslide("compare " + (*scratch_ / "run").string() + " " + ref.string() + " --make-reference",
-                         *scratch_).status, 0);
-  ASSERT_EQ(runLandslide(kScene + " --out " + (*scratch_ / "rerun").string() + kCoarse + " --quiet", *scratch_).status, 0);
-  const CommandResult same = runLandslide("compare " + (*scratch_ / "rerun").string() + " " + ref.string(), *scratch_);
-  EXPECT_EQ(same.status, 0) << same.out;
-  ASSERT_EQ(runLandslide(kScene + " --out " + (*scratch_ / "rough").string() + kCoarse +
-                             " --set contact.wall_friction=0.6 --set contact.friction=0.6 --quiet",
-                         *scratch_).status, 0);
-  const CommandResult rough = runLandslide("compare " + (*scratch_ / "rough").string() + " " + ref.string(), *scratch_);
-  EXPECT_EQ(rough.status, 1) << rough.out;
-  EXPECT_NE(rough.out.find("FAIL"), std::string::npos) << rough.out;
-  EXPECT_NE(rough.out.find("fraction on slip plane"), std::string::npos);
-  // Bad input: a directory that is no reference.
-  EXPECT_EQ(runLandslide("compare " + (*scratch_ / "rough").string() + " " + (*scratch_ / "nothing").string(),
-                         *scratch_).status, 2);
+// One test, one base run: ctest runs each test in its own process, so a shared fixture would run the
+// landslide once per test.
+TEST(Landslide, CoarseGrainsFailRunOutConserveMassAndCompare) {
+  const fs::path scratch = freshScratch("landslide");
+  // Not --quiet: the progress and the closing report are part of what is tested (exit 0).
+  const CommandResult base = runLandslide(kScene + " --out " + (scratch / "run").string() + kCoarse, scratch);
+  ASSERT_EQ(base.status, 0) << base.err;
+  {
+    SCOPED_TRACE("FailsAndRunsOutThroughEveryPhase");
+    const auto s = summaryOf(scratch / "run");
+    EXPECT_EQ(s["status"], "failed");
+    std::vector<std::string> names;
+    for (const auto& p : s["phases"]) names.push_back(p["name"]);
+    EXPECT_EQ(names, (std::vector<std::string>{"sph.gravity", "sph.failure", "transition", "dem.runout", "deposit"}));
+    for (const char* f : {"sph.pvd", "dem.pvd", "walls.vtp", "landslide.py", "analysis/deposit_profile.csv",
+                          "analysis/slip_surface.vtp"})
+      EXPECT_TRUE(fs::exists(scratch / "run" / f)) << f;
+    // One time axis: the DEM starts at the failure time.
+    const double t_fail = s["failure"]["time_s"].get<double>();
+    EXPECT_NEAR(s["phases"][3]["start_time_s"].get<double>(), t_fail, 1e-12);
+    EXPECT_NE(readAll(scratch / "run" / "dem.pvd").find("timestep=\"" + std::to_string(t_fail).substr(0, 4)),
+              std::string::npos);
+  }
+  {
+    SCOPED_TRACE("MassIsCarriedAcrossTheTransitionAndTheFillStaysInside");
+    const auto t = summaryOf(scratch / "run")["transition"];
+    // SPH: the particle masses above the slip surface; DEM: bulk density x the region's volume.
+    const double sph = t["sph_mobilised_mass_kg"].get<double>(), dem = t["dem_mass_kg"].get<double>();
+    EXPECT_NEAR(dem / sph, 1.0, 0.02);
+    EXPECT_EQ(t["grains_outside_region"].get<int>(), 0);
+    EXPECT_LT(t["max_overlap_ratio"].get<double>(), 0.25);  // below the DEM guard (dem.max_overlap_ratio)
+    EXPECT_GT(t["solid_fraction"].get<double>(), 0.9 * t["target_solid_fraction"].get<double>());
+  }
+  {
+    SCOPED_TRACE("DepositAgainstThePapersFigure6");
+    const auto s = summaryOf(scratch / "run");
+    // Paper: the front at about 2 m/s just after the transition. (About half of the material on the
+    // failed slip plane is not reproduced yet: 0.75 here, with uncalibrated grains; not asserted.)
+    const double fraction = s["deposit"]["fraction_on_slip_plane"].get<double>();
+    EXPECT_GT(fraction, 0.0);
+    EXPECT_LT(fraction, 1.0);
+    const double v = s["runout"]["front_speed_max_m_s"].get<double>();
+    EXPECT_GE(v, 1.0);
+    EXPECT_LE(v, 5.0);
+    EXPECT_TRUE(s["runout"]["at_rest"].get<bool>());
+    EXPECT_GT(s["runout"]["distance_m"].get<double>(), 0.0);
+  }
+  {
+    SCOPED_TRACE("CompareHoldsOnARerunAndFailsWhenTheFrictionMovesTheDeposit");
+    const fs::path ref = scratch / "reference";
+    ASSERT_EQ(runLandslide("compare " + (scratch / "run").string() + " " + ref.string() + " --make-reference",
+                           scratch).status, 0);
+    ASSERT_EQ(runLandslide(kScene + " --out " + (scratch / "rerun").string() + kCoarse + " --quiet", scratch).status, 0);
+    const CommandResult same = runLandslide("compare " + (scratch / "rerun").string() + " " + ref.string(), scratch);
+    EXPECT_EQ(same.status, 0) << same.out;
+    ASSERT_EQ(runLandslide(kScene + " --out " + (scratch / "rough").string() + kCoarse +
+                               " --set contact.wall_friction=0.6 --set contact.friction=0.6 --quiet",
+                           scratch).status, 0);
+    const CommandResult rough = runLandslide("compare " + (scratch / "rough").string() + " " + ref.string(), scratch);
+    EXPECT_EQ(rough.status, 1) << rough.out;
+    EXPECT_NE(rough.out.find("FAIL"), std::string::npos) << rough.out;
+    EXPECT_NE(rough.out.find("fraction on slip plane"), std::string::npos);
+    // Bad input: a directory that is no reference.
+    EXPECT_EQ(runLandslide("compare " + (scratch / "rough").string() + " " + (scratch / "nothing").string(),
+                           scratch).status, 2);
+  }
+  fs::remove_all(scratch);
 }
 
 // The transition with the paper's grains (0.25-0.50 m), the run-out cut short: the SPH velocity field
