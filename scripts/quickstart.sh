@@ -11,6 +11,4 @@ while [ -e "results/zienkiewicz_landslide-$n" ]; do n=$((n + 1)); done
 out="results/zienkiewicz_landslide-$n"
 mkdir -p results
 ./build/bin/landslide run data/scenes/zienkiewicz_landslide.yaml --out "$out"
-echo
-echo "Deposit: $out/analysis/deposit.json   Picture (paper's Figure 6): $out/landslide.png"
-echo "Open the whole run in ParaView:  paraview --script=$out/landslide.py"
+# landslide run has printed where the deposit, the picture (landslide.png) and the ParaView script are.
