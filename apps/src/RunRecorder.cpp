@@ -1,5 +1,6 @@
 #include "RunRecorder.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <sstream>
 
@@ -51,6 +52,7 @@ void RunRecorder::history(const HistoryRecord& r) { records_.push_back(r); }
 
 void RunRecorder::stageStarted(const SphSolver& solver, Stage s) {
   stage_starts_[toString(s)] = solver.time();
+  stage_wall_starts_[toString(s)] = std::chrono::duration<double>(std::chrono::steady_clock::now() - created_).count();
   progress_.message("landslide: stage '" + toString(s) + "' starts at t = " + std::to_string(solver.time()) + " s");
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // Writes a run's results as it goes: DIR/sph.pvd + DIR/sph/*.vtu, DIR/boundary.vtu, DIR/history.csv.
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -26,6 +27,8 @@ class RunRecorder final : public SolverObserver {
   void writeHistory() const;
   const std::vector<HistoryRecord>& records() const { return records_; }
   const std::map<std::string, double>& stageStartTimes() const { return stage_starts_; }
+  // Wall-clock seconds since this recorder was made when each stage started (per-phase wall times).
+  const std::map<std::string, double>& stageWallStarts() const { return stage_wall_starts_; }
   std::size_t snapshotCount() const { return snapshots_; }
 
  private:
@@ -33,7 +36,8 @@ class RunRecorder final : public SolverObserver {
   ProgressReporter& progress_;
   PvdCollection pvd_;
   std::vector<HistoryRecord> records_;
-  std::map<std::string, double> stage_starts_;
+  std::map<std::string, double> stage_starts_, stage_wall_starts_;
+  std::chrono::steady_clock::time_point created_ = std::chrono::steady_clock::now();
   std::size_t snapshots_ = 0;
   std::size_t last_step_ = static_cast<std::size_t>(-1);
   bool boundary_written_ = false;

@@ -140,6 +140,7 @@ RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& set
       {"smoothing_length_m", solver.smoothingLength()},
       {"snapshots", recorder.snapshotCount()},
       {"stages", recorder.stageStartTimes()},
+      {"stage_wall_start_s", recorder.stageWallStarts()},
       {"checkpoint", (dir / "checkpoint.h5").string()},
   };
   if (setup.restart) summary["restarted_from"] = {{"file", setup.restart_file}, {"time_s", setup.restart->time}};

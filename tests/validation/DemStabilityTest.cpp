@@ -203,3 +203,39 @@ TEST(DemStability, SuperQuadricStateRestoredIntoAFreshSolverGoesOnBitwise) {
   other.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
   EXPECT_THROW(other.restore(saved), std::invalid_argument);
 }
+
+// The broad phase's Verlet skin is a cost, never a force: the same settling assembly with no skin
+// (candidate pairs rebuilt every step) and with half a bounding radius of skin is bitwise the same,
+// and the skin did rebuild its list less often.
+TEST(DemStability, VerletSkinOfTheCandidatePairsChangesNoTrajectory) {
+  auto run = [](double skin, std::uint64_t& rebuilds) {
+    std::mt19937 rng(9);
+    DemParticles p;
+    fillLattice(p, blockyEllipsoids(), Vec3::Zero(), Vec3(0.06, 0.2, 0.03), 150, rng);
+    DemSettings s;
+    s.contact.normal_stiffness = 2e4;
+    s.rolling_law = "elastic_plastic";
+    s.contact.rolling_friction = 0.1;
+    s.periodic_z = true;
+    s.width = 0.03;
+    s.neighbour_skin = skin;
+    DemSolver solver(s, std::move(p));
+    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
+    solver.addPlane({"left", Vec3::Zero(), Vec3::UnitX(), true});
+    solver.addPlane({"right", Vec3(0.06, 0, 0), -Vec3::UnitX(), true});
+    for (int k = 0; k < 6000; ++k) solver.step();
+    rebuilds = solver.pairListRebuilds();
+    return solver.particles();
+  };
+  std::uint64_t rebuilds_none = 0, rebuilds_skin = 0;
+  const DemParticles none = run(0.0, rebuilds_none), skin = run(0.5, rebuilds_skin);
+  std::printf("candidate-pair rebuilds in 6000 steps: %llu without skin, %llu with 0.5 r\n",
+              static_cast<unsigned long long>(rebuilds_none), static_cast<unsigned long long>(rebuilds_skin));
+  EXPECT_LT(rebuilds_skin, rebuilds_none / 10);
+  ASSERT_EQ(none.size(), skin.size());
+  std::size_t differ = 0;  // bitwise identity is the claim, so exact comparison
+  for (std::size_t i = 0; i < none.size(); ++i)
+    differ += none.position[i] != skin.position[i] || none.orientation[i].coeffs() != skin.orientation[i].coeffs() ||
+              none.angular_momentum[i] != skin.angular_momentum[i];
+  EXPECT_EQ(differ, 0u);
+}

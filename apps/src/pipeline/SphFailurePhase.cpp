@@ -1,5 +1,6 @@
 #include "pipeline/SphFailurePhase.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace landslide::app {
@@ -7,7 +8,7 @@ namespace landslide::app {
 PhaseRecord SphFailurePhase::run(RunContext& c) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunOutcome out = runScene(c.scene, c.dir, c.setup);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   c.summary = out.summary;
   const nlohmann::json& s = out.summary;
   const std::size_t soil = s["particles"]["soil"].get<std::size_t>();
@@ -19,7 +20,15 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
     const char* status = !s["stages"].contains("failure") ? "stopped"
                          : s["equilibrium_time_s"].is_null() ? "max_time"
                                                              : "equilibrium";
-    c.phases.push_back({"sph.gravity", t0, t1, 0.0, soil, status});
+    // Its wall time: the solver's clock from the gravity stage's start to the failure stage's.
+    double gravity_wall = 0.0;
+    if (s.contains("stage_wall_start_s") && s["stage_wall_start_s"].contains("gravity")) {
+      const auto& w = s["stage_wall_start_s"];
+      const double w1 = w.contains("failure") ? w["failure"].get<double>() : s["wall_time_s"].get<double>();
+      gravity_wall = std::max(0.0, w1 - w["gravity"].get<double>());
+    }
+    c.phases.push_back({"sph.gravity", t0, t1, gravity_wall, soil, status});
+    wall = std::max(0.0, wall - gravity_wall);
   }
   PhaseRecord r{"sph.failure", s["stages"].contains("failure") ? s["stages"]["failure"].get<double>() : 0.0,
                 out.end_time, wall, soil, "undecided"};

@@ -48,7 +48,8 @@ dem::DemParticles rescaled(const dem::DemParticles& p, const std::vector<dem::Su
                            const std::vector<double>& scale, double density) {
   dem::DemParticles out;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const dem::SuperQuadric s(full[i].semiAxes() * scale[i], full[i].blockiness());
+    // At full size the shape itself, so the hand-over's grains are exactly those a restart rebuilds.
+    const dem::SuperQuadric s = scale[i] == 1.0 ? full[i] : full[i].scaled(scale[i]);
     out.add(s, density, p.position[i], p.orientation[i]);
     out.id[i] = p.id[i];
     out.velocity[i] = p.velocity[i];
@@ -126,7 +127,7 @@ GrainFill fillRegion(const Polygon2& region, const GrainFillSettings& st) {
     const Vec3 x = c + pitch * Vec3(jitter(rng), jitter(rng), 0.0);
     full.push_back(shape);
     s0.push_back(std::min(1.0, 0.4 * pitch / shape.boundingRadius()));
-    start.add(dem::SuperQuadric(shape.semiAxes() * s0.back(), shape.blockiness()), density0, x, q.normalized());
+    start.add(shape.scaled(s0.back()), density0, x, q.normalized());
   }
   scale = s0;
 
@@ -146,13 +147,8 @@ GrainFill fillRegion(const Polygon2& region, const GrainFillSettings& st) {
     solver.setTimeStep(ds.time_step_fraction * solver.collisionTime());
     for (int k = 0; k < steps; ++k) {
       solver.step();
-      // Take out the kinetic energy the growth pumps in (a quasi-static fill; frictionless, so no
-      // contact history is lost by touching the particles).
-      dem::DemParticles& p = solver.mutableParticles();
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        p.velocity[i] *= 0.9;
-        p.angular_momentum[i] *= 0.9;
-      }
+      // Take out the kinetic energy the growth pumps in (a quasi-static fill).
+      solver.scaleMotion(0.9);
     }
   };
   for (int stage = 1; stage <= st.growth_stages; ++stage) {

@@ -8,7 +8,7 @@
 namespace landslide::dem {
 
 void BroadPhase::candidatePairs(const DemParticles& p, const Domain& domain,
-                                std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
+                                std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, double skin) {
   pairs.clear();
   const std::size_t n = p.size();
   if (n < 2) return;
@@ -17,7 +17,7 @@ void BroadPhase::candidatePairs(const DemParticles& p, const Domain& domain,
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   }
-  double cell = 2.0 * p.maxBoundingRadius();
+  double cell = 2.0 * p.maxBoundingRadius() + skin;
   // Few, large cells when particles are spread far apart: the grid stays O(n).
   Vec3 extent = (hi - lo).cwiseMax(Vec3::Constant(cell));
   auto cellsFor = [&](double c) {
@@ -70,7 +70,7 @@ void BroadPhase::candidatePairs(const DemParticles& p, const Domain& domain,
     out.clear();
     long ix, iy, iz;
     cellOf(p.position[i], ix, iy, iz);
-    const double ri = p.shape[i].boundingRadius();
+    const double ri = p.shape[i].boundingRadius() + skin;
     for (long dx = -1; dx <= 1; ++dx) {
       const long jx = ix + dx;
       if (jx < 0 || jx >= nx) continue;

@@ -34,16 +34,56 @@ bool orientedBoxesOverlap(const BodyPose& a, const BodyPose& b) {
 
 namespace {
 
+// A posed body's support function in the world frame, with its Jacobian where it has a closed form.
+// Ellipsoids (n = 2): s(n) = M n / sqrt(n.M n) with M = R diag(a^2) R^T, and ds/dn = (M - s s^T) / w;
+// spheres: s = r n/|n|. Other blockiness exponents fall back to forward differences of supportWorld.
+struct WorldSupport {
+  const BodyPose* pose;
+  enum class Kind { sphere, ellipsoid, general } kind;
+  double radius = 0.0;
+  Mat3 m;  // ellipsoids: R diag(a^2) R^T
+
+  explicit WorldSupport(const BodyPose& p) : pose(&p) {
+    if (p.shape->isSphere()) {
+      kind = Kind::sphere;
+      radius = p.shape->semiAxes().x();
+    } else if (p.shape->blockiness() == 2.0) {
+      kind = Kind::ellipsoid;
+      const Vec3 a2 = p.shape->semiAxes().cwiseProduct(p.shape->semiAxes());
+      m = p.rotation * a2.asDiagonal() * p.rotation.transpose();
+    } else {
+      kind = Kind::general;
+    }
+  }
+  Vec3 operator()(const Vec3& n) const {
+    switch (kind) {
+      case Kind::sphere: return radius * n.normalized();
+      case Kind::ellipsoid: {
+        const Vec3 mn = m * n;
+        return mn / std::sqrt(n.dot(mn));
+      }
+      case Kind::general: break;
+    }
+    return supportWorld(*pose, n);
+  }
+  bool analytic() const { return kind != Kind::general; }
+  // ds/dn at a unit n, given s = s(n).
+  Mat3 jacobian(const Vec3& n, const Vec3& s) const {
+    if (kind == Kind::sphere) return radius * (Mat3::Identity() - n * n.transpose());
+    return (m - s * s.transpose()) / std::sqrt(n.dot(m * n));
+  }
+};
+
 struct Evaluation {
   double f;
   Vec3 q;   // X_A - X_B - ... = s_A(n) - s_B(-n) - d
   Vec3 sa, sb;
 };
 
-Evaluation evaluate(const BodyPose& a, const BodyPose& b, const Vec3& d, const Vec3& n) {
+Evaluation evaluate(const WorldSupport& a, const WorldSupport& b, const Vec3& d, const Vec3& n) {
   Evaluation e;
-  e.sa = supportWorld(a, n);
-  e.sb = supportWorld(b, -n);
+  e.sa = a(n);
+  e.sb = b(-n);
   e.q = e.sa - e.sb - d;
   e.f = e.q.dot(n);
   return e;
@@ -57,33 +97,47 @@ void tangentBasis(const Vec3& n, Vec3& t1, Vec3& t2) {
 
 // Safeguarded Newton minimisation of f on the unit sphere from n0. Returns false when a separating
 // direction (f < 0) was met.
-bool minimise(const BodyPose& a, const BodyPose& b, const Vec3& d, Vec3 n, double scale, Vec3& n_out,
+bool minimise(const WorldSupport& a, const WorldSupport& b, const Vec3& d, Vec3 n, double scale, Vec3& n_out,
               Evaluation& e_out, int& iterations) {
   Evaluation e = evaluate(a, b, d, n);
   if (e.f < 0.0) return false;
   const double eps = 1e-6;
   const double tol = 1e-11 * scale;
+  const bool analytic = a.analytic() && b.analytic();
   int it = 0;
   for (; it < 40; ++it) {
     Vec3 t1, t2;
     tangentBasis(n, t1, t2);
     const Eigen::Vector2d g(e.q.dot(t1), e.q.dot(t2));
     if (g.norm() < tol) break;
-    // Riemannian Hessian: P (dq/dn) P - f I, dq/dn by forward differences of the supports.
+    // Riemannian Hessian: P (dq/dn) P - f I, with dq/dn = J_A(n) + J_B(-n) in closed form for spheres
+    // and ellipsoids, by forward differences of the supports otherwise.
     Eigen::Matrix2d H;
-    const Vec3 dirs[2] = {t1, t2};
-    for (int k = 0; k < 2; ++k) {
-      const Vec3 nk = (n + eps * dirs[k]).normalized();
-      const Vec3 dq = (evaluate(a, b, d, nk).q - e.q) / eps;
-      H(0, k) = t1.dot(dq);
-      H(1, k) = t2.dot(dq);
+    if (analytic) {
+      const Mat3 j = a.jacobian(n, e.sa) + b.jacobian(-n, e.sb);
+      const Vec3 j1 = j * t1, j2 = j * t2;
+      H << t1.dot(j1), t1.dot(j2), t2.dot(j1), t2.dot(j2);
+    } else {
+      const Vec3 dirs[2] = {t1, t2};
+      for (int k = 0; k < 2; ++k) {
+        const Vec3 nk = (n + eps * dirs[k]).normalized();
+        const Vec3 dq = (evaluate(a, b, d, nk).q - e.q) / eps;
+        H(0, k) = t1.dot(dq);
+        H(1, k) = t2.dot(dq);
+      }
     }
-    H = 0.5 * (H + H.transpose()).eval();
-    H -= e.f * Eigen::Matrix2d::Identity();
+    const double h01 = 0.5 * (H(0, 1) + H(1, 0));
+    const double h00 = H(0, 0) - e.f, h11 = H(1, 1) - e.f;
+    // Eigenvalues of the symmetric 2x2 in closed form.
+    const double mean = 0.5 * (h00 + h11), radius = std::hypot(0.5 * (h00 - h11), h01);
+    const double lmin = mean - radius, lmax = mean + radius;
     Eigen::Vector2d s;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(H);
-    if (eig.eigenvalues().minCoeff() > 1e-9 * scale) s = -H.ldlt().solve(g);
-    else s = -g / std::max(std::abs(eig.eigenvalues().maxCoeff()), scale);  // gradient step
+    if (lmin > 1e-9 * scale) {
+      const double det = h00 * h11 - h01 * h01;
+      s = -Eigen::Vector2d(h11 * g.x() - h01 * g.y(), h00 * g.y() - h01 * g.x()) / det;
+    } else {
+      s = -g / std::max(std::abs(lmax), scale);  // gradient step
+    }
     const double smax = 0.5;
     if (s.norm() > smax) s *= smax / s.norm();
     bool accepted = false;
@@ -149,10 +203,11 @@ std::optional<ContactGeometry> bodyContact(const BodyPose& a, const BodyPose& b,
   ContactGeometry best;
   bool found = false;
   int iterations = 0;
+  const WorldSupport sa(a), sb(b);
   for (int s = 0; s < count; ++s) {
     Vec3 n;
     Evaluation e;
-    if (!minimise(a, b, d, starts[s], scale, n, e, iterations)) return std::nullopt;  // separated
+    if (!minimise(sa, sb, d, starts[s], scale, n, e, iterations)) return std::nullopt;  // separated
     if (!found || e.f < best.overlap) {
       found = true;
       best.overlap = e.f;

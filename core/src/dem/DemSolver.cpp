@@ -88,7 +88,33 @@ DemParticles& DemSolver::mutableParticles() {
   rest_since_ = -1.0;
   pair_records_.clear();
   wall_records_.clear();
+  pairs_built_at_.clear();
   return particles_;
+}
+
+void DemSolver::scaleMotion(double factor) {
+  parallelFor(0, particles_.size(), [&](std::size_t i) {
+    particles_.velocity[i] *= factor;
+    particles_.angular_momentum[i] *= factor;
+    particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
+  });
+  forces_valid_ = false;  // damping forces depend on the velocities
+  rest_since_ = -1.0;
+}
+
+void DemSolver::updateCandidatePairs() {
+  const auto& x = particles_.position;
+  bool stale = pairs_built_at_.size() != x.size();
+  if (!stale) {
+    const double limit2 = 0.25 * pairs_skin_ * pairs_skin_;
+    for (std::size_t i = 0; i < x.size() && !stale; ++i)
+      stale = domain_.separation(x[i], pairs_built_at_[i]).squaredNorm() > limit2;
+  }
+  if (!stale) return;
+  pairs_skin_ = settings_.neighbour_skin * particles_.maxBoundingRadius();
+  broad_phase_.candidatePairs(particles_, domain_, pairs_, pairs_skin_);
+  pairs_built_at_ = x;
+  ++pair_rebuilds_;
 }
 
 PairProperties DemSolver::pairProperties(std::size_t i, std::size_t j) const {
@@ -158,12 +184,17 @@ void DemSolver::computeForces() {
 }
 
 void DemSolver::pairForces() {
-  broad_phase_.candidatePairs(particles_, domain_, pairs_);
+  updateCandidatePairs();
   std::vector<PairSlot> slots(pairs_.size());
   const auto& p = particles_;
   parallelFor(0, pairs_.size(), [&](std::size_t k) {
     const auto [i, j] = pairs_[k];
-    const Vec3 cj = p.position[i] + domain_.separation(p.position[j], p.position[i]);
+    // The skin's candidates: only pairs whose bounding spheres overlap now go on (what a list built
+    // this step would hold, so the forces do not depend on the skin).
+    const Vec3 sep = domain_.separation(p.position[j], p.position[i]);
+    const double reach = p.shape[i].boundingRadius() + p.shape[j].boundingRadius();
+    if (!(sep.squaredNorm() < reach * reach)) return;
+    const Vec3 cj = p.position[i] + sep;
     const BodyPose a{&p.shape[i], p.position[i], p.shape[i].isSphere() ? Mat3::Identity() : p.orientation[i].toRotationMatrix()};
     const BodyPose b{&p.shape[j], cj, p.shape[j].isSphere() ? Mat3::Identity() : p.orientation[j].toRotationMatrix()};
     const bool spheres = p.shape[i].isSphere() && p.shape[j].isSphere();
@@ -426,6 +457,7 @@ void DemSolver::restore(const DemState& s) {
   p.angular_momentum = s.angular_momentum;
   p.angular_velocity = s.angular_velocity;
   particles_ = std::move(p);
+  pairs_built_at_.clear();
   pair_records_ = s.pair_contacts;
   wall_records_ = s.wall_contacts;
   for (std::size_t w = 0; w < s.wall_names.size(); ++w) {

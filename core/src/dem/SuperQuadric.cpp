@@ -22,6 +22,8 @@ SuperQuadric::SuperQuadric(const Vec3& semi_axes, double blockiness) : a_(semi_a
   if (!(n_ >= 2.0) || !(n_ <= 100.0))
     throw std::invalid_argument("super-quadric blockiness must be in [2, 100] (convex)");
   sphere_ = std::abs(n_ - 2.0) < 1e-12 && (a_.maxCoeff() - a_.minCoeff()) < 1e-12 * a_.maxCoeff();
+  volume_ = a_.prod() * unitVolume(n_);
+  equivalent_radius_ = std::cbrt(3.0 * volume_ / (4.0 * M_PI));
   if (sphere_) {
     bounding_radius_ = a_.x();
     return;
@@ -50,7 +52,16 @@ SuperQuadric::SuperQuadric(const Vec3& semi_axes, double blockiness) : a_(semi_a
   bounding_radius_ = best * 1.001;
 }
 
-double SuperQuadric::volume() const { return a_.prod() * unitVolume(n_); }
+
+SuperQuadric SuperQuadric::scaled(double s) const {
+  if (!(s > 0.0) || !std::isfinite(s)) throw std::invalid_argument("super-quadric scale must be positive and finite");
+  SuperQuadric q = *this;
+  q.a_ *= s;
+  q.bounding_radius_ *= s;
+  q.volume_ *= s * s * s;
+  q.equivalent_radius_ *= s;
+  return q;
+}
 
 Vec3 SuperQuadric::inertiaPerMass() const {
   // Second moments per unit volume: <x^2> = a^2 J / V_unit.
@@ -59,7 +70,6 @@ Vec3 SuperQuadric::inertiaPerMass() const {
   return {m2.y() + m2.z(), m2.x() + m2.z(), m2.x() + m2.y()};
 }
 
-double SuperQuadric::equivalentRadius() const { return std::cbrt(3.0 * volume() / (4.0 * M_PI)); }
 
 double SuperQuadric::insideOutside(const Vec3& x) const {
   if (n_ == 2.0) return x.cwiseQuotient(a_).squaredNorm();

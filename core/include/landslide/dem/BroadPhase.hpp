@@ -1,7 +1,8 @@
 #pragma once
 // Broad phase: a cell grid over the particles' bounding spheres (cell = the largest bounding
 // diameter), periodic in z when asked. Returns the candidate pairs (i < j) whose bounding spheres
-// overlap, sorted, so everything downstream is deterministic for any thread count.
+// overlap (or come within `skin` of it, for a Verlet list), sorted, so everything downstream is
+// deterministic for any thread count.
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -14,7 +15,7 @@ namespace landslide::dem {
 class BroadPhase {
  public:
   void candidatePairs(const DemParticles& p, const Domain& domain,
-                      std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs);
+                      std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, double skin = 0.0);
 
  private:
   std::vector<std::uint32_t> cell_start_, cell_items_;

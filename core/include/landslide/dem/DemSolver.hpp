@@ -35,6 +35,10 @@ struct DemSettings {
   double max_overlap_ratio = 0.25;  // guard: overlap / smaller equivalent radius
   double rest_kinetic_energy = 1e-8;  // J per particle: at rest below this ...
   double rest_time = 0.05;            // ... for this long (s)
+  // Verlet skin of the broad phase, as a fraction of the largest bounding radius: the candidate pairs
+  // are kept until some particle has moved half the skin. Forces do not depend on it (a pair counts
+  // only where the bounding spheres overlap), only the cost does.
+  double neighbour_skin = 0.3;
 };
 
 struct DemDiagnostics {
@@ -70,8 +74,12 @@ class DemSolver {
   void restore(const DemState& state);
 
   const DemParticles& particles() const { return particles_; }
-  // Changing particles invalidates forces and contact history, and restarts the rest clock.
+  // Changing particles invalidates forces, contact history and the candidate pairs, and restarts the
+  // rest clock.
   DemParticles& mutableParticles();
+  // Scales every velocity and angular momentum by `factor` (a quasi-static fill's damping), keeping
+  // contact histories and the candidate pairs.
+  void scaleMotion(double factor);
   const DemSettings& settings() const { return settings_; }
   const Domain& domain() const { return domain_; }
   const ContactModel& contactModel() const { return model_; }
@@ -79,6 +87,7 @@ class DemSolver {
   double timeStep() const { return dt_; }
   void setTimeStep(double dt) { dt_ = dt; }
   std::uint64_t stepCount() const { return step_; }
+  std::uint64_t pairListRebuilds() const { return pair_rebuilds_; }
   const DemDiagnostics& diagnostics() const { return diagnostics_; }
   double kineticEnergy() const;
   double meanKineticEnergy() const { return particles_.size() ? kineticEnergy() / particles_.size() : 0.0; }
@@ -93,6 +102,7 @@ class DemSolver {
   void drift();
   void computeForces();
   void pairForces();
+  void updateCandidatePairs();
   void wallForces();
   void bodyForces();
   void guard() const;
@@ -110,6 +120,9 @@ class DemSolver {
   std::vector<MeshWall> meshes_;
   std::vector<Record> pair_records_, wall_records_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
+  std::vector<Vec3> pairs_built_at_;  // positions when pairs_ was built; empty: stale
+  double pairs_skin_ = 0.0;
+  std::uint64_t pair_rebuilds_ = 0;
   double time_ = 0.0, dt_ = 0.0;
   std::uint64_t step_ = 0;
   bool forces_valid_ = false;

@@ -2,6 +2,8 @@
 // A super-quadric (super-ellipsoid) particle shape, |x/a|^n + |y/b|^n + |z/c|^n = 1 in its body frame
 // (Cleary 2004; one blockiness exponent n >= 2, so the body is convex). n = 2 is an ellipsoid, a = b = c
 // with n = 2 a sphere (the fast path), large n tends to a box.
+#include <cmath>
+
 #include "landslide/Types.hpp"
 
 namespace landslide::dem {
@@ -12,16 +14,21 @@ class SuperQuadric {
   SuperQuadric(const Vec3& semi_axes, double blockiness);
   static SuperQuadric sphere(double radius) { return SuperQuadric(Vec3::Constant(radius), 2.0); }
 
+  // The same shape scaled by s > 0 about its centre: the cached volume and radii scale with it, so a
+  // growing grain (the transition's fill) does not repeat the bounding-radius search every stage.
+  SuperQuadric scaled(double s) const;
+
   const Vec3& semiAxes() const { return a_; }
   double blockiness() const { return n_; }
   bool isSphere() const { return sphere_; }
 
   // Exact volume 8abc G(1+1/n)^3 / G(1+3/n), from the Dirichlet integral.
-  double volume() const;
+  double volume() const { return volume_; }
   // Principal moments of inertia divided by the mass (body frame), from the exact second moments.
   Vec3 inertiaPerMass() const;
   // Radius of the sphere of equal volume.
-  double equivalentRadius() const;
+  // Cached at construction: the contact loop asks for it per pair, and it costs two tgamma and a cbrt.
+  double equivalentRadius() const { return equivalent_radius_; }
   // Radius of the smallest centred sphere that holds the body (the broad phase's bounding sphere).
   double boundingRadius() const { return bounding_radius_; }
 
@@ -40,6 +47,8 @@ class SuperQuadric {
   double n_ = 2.0;
   bool sphere_ = true;
   double bounding_radius_ = 1.0;
+  double volume_ = 4.0 * M_PI / 3.0;
+  double equivalent_radius_ = 1.0;
 };
 
 }  // namespace landslide::dem
