@@ -81,7 +81,10 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
   std::ostringstream history;
   auto wall_last = std::chrono::steady_clock::now();
   const double max_time = scene.number("runout.max_time");
+  double pair_contact_steps = 0.0, narrow_iterations = 0.0, rebuilds0 = double(solver.pairListRebuilds());
   auto after = [&](const dem::DemSolver& s) {
+    pair_contact_steps += double(s.diagnostics().pair_contacts);
+    narrow_iterations += double(s.diagnostics().narrow_phase_iterations);
     if (s.time() + 1e-12 >= next_hist) {
       const double fx = coupling::depositFront(s.particles(), 2.0 * d_mean).x;
       const double v = meanSpeed(s.particles());
@@ -141,7 +144,15 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
                       {"normal_stiffness_N_m", st.contact.normal_stiffness},
                       {"particle_steps_per_second",
                        r.wall_time_s > 0 ? solver.stepCount() * double(solver.particles().size()) / r.wall_time_s : 0.0},
-                      {"snapshots", count}};
+                      {"snapshots", count},
+                      // Cost figures: contacts per grain, Newton iterations per pair contact, steps per
+                      // rebuild of the candidate pairs (the Verlet skin).
+                      {"contacts_per_grain", solver.stepCount() > 0 && solver.particles().size() > 0
+                                                 ? 2.0 * pair_contact_steps / (double(solver.stepCount()) * double(solver.particles().size()))
+                                                 : 0.0},
+                      {"narrow_phase_iterations_per_contact", pair_contact_steps > 0 ? narrow_iterations / pair_contact_steps : 0.0},
+                      {"steps_per_pair_list_rebuild",
+                       double(solver.stepCount()) / std::max(1.0, double(solver.pairListRebuilds()) - rebuilds0)}};
   c.runout = std::move(a);
   return r;
 }

@@ -102,7 +102,7 @@ bool minimise(const WorldSupport& a, const WorldSupport& b, const Vec3& d, Vec3 
   Evaluation e = evaluate(a, b, d, n);
   if (e.f < 0.0) return false;
   const double eps = 1e-6;
-  const double tol = 1e-11 * scale;
+  const double tol = 1e-9 * scale;
   const bool analytic = a.analytic() && b.analytic();
   int it = 0;
   for (; it < 40; ++it) {

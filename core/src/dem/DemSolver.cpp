@@ -18,14 +18,6 @@ constexpr std::uint64_t wallKey(std::uint64_t i, std::uint64_t wall, std::uint64
   return (i << 32) | (wall << 24) | element;
 }
 
-struct PairSlot {
-  bool touching = false;
-  ContactResult result;
-  ContactHistory history;
-  double overlap_ratio = 0.0;
-  int iterations = 0;
-};
-
 struct WallHit {
   std::uint64_t key;
   ContactGeometry geometry;
@@ -185,9 +177,11 @@ void DemSolver::computeForces() {
 
 void DemSolver::pairForces() {
   updateCandidatePairs();
-  std::vector<PairSlot> slots(pairs_.size());
+  pair_slots_.resize(pairs_.size());
+  auto& slots = pair_slots_;
   const auto& p = particles_;
   parallelFor(0, pairs_.size(), [&](std::size_t k) {
+    slots[k].touching = false;
     const auto [i, j] = pairs_[k];
     // The skin's candidates: only pairs whose bounding spheres overlap now go on (what a list built
     // this step would hold, so the forces do not depend on the skin).
@@ -201,7 +195,7 @@ void DemSolver::pairForces() {
     if (!spheres && !orientedBoxesOverlap(a, b)) return;
     PairSlot& slot = slots[k];
     const ContactHistory* old = findHistory(pair_records_, pairKey(i, j));
-    if (old) slot.history = *old;
+    slot.history = old ? *old : ContactHistory{};
     const auto g = bodyContact(a, b, old ? &old->normal : nullptr);
     if (!g) return;
     slot.touching = true;
@@ -211,8 +205,8 @@ void DemSolver::pairForces() {
                                   {cj, p.velocity[j], p.angular_velocity[j]}, props, dt_, slot.history);
     slot.overlap_ratio = g->overlap / std::min(p.shape[i].equivalentRadius(), p.shape[j].equivalentRadius());
   });
-  std::vector<Record> records;
-  records.reserve(pairs_.size());
+  std::vector<Record> records = std::move(spare_pair_records_);
+  records.clear();
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const PairSlot& s = slots[k];
     if (!s.touching) continue;
@@ -227,34 +221,34 @@ void DemSolver::pairForces() {
     diagnostics_.elastic_energy += s.result.elastic_energy;
     diagnostics_.narrow_phase_iterations += s.iterations;
   }
+  spare_pair_records_ = std::move(pair_records_);
   pair_records_ = std::move(records);
 }
 
 void DemSolver::wallForces() {
   const std::size_t n = particles_.size();
-  struct Out {
-    std::vector<Record> records;
-    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-    double max_ratio = 0.0, energy = 0.0;
-  };
-  std::vector<Out> out(n);
+  wall_sums_.resize(n);
+  auto& out = wall_sums_;
   const auto& p = particles_;
   parallelFor(0, n, [&](std::size_t i) {
     const BodyPose a{&p.shape[i], p.position[i], p.shape[i].isSphere() ? Mat3::Identity() : p.orientation[i].toRotationMatrix()};
     const double reach = p.shape[i].boundingRadius();
-    std::vector<WallHit> hits;
+    // Scratch per thread: no allocation per particle and step.
+    thread_local std::vector<WallHit> hits;
+    thread_local std::vector<int> near;
+    thread_local std::vector<WallHit> edges;
+    hits.clear();
     for (std::size_t w = 0; w < planes_.size(); ++w) {
       if (!planes_[w].active) continue;
       if ((p.position[i] - planes_[w].point).dot(planes_[w].normal) > reach) continue;
       if (auto g = planeContact(a, planes_[w].point, planes_[w].normal))
         hits.push_back({wallKey(i, w, 0), *g, true, planes_[w].normal, planes_[w].normal.dot(planes_[w].point)});
     }
-    std::vector<int> near;
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
       if (!meshes_[m].active) continue;
       meshes_[m].mesh.query(p.position[i], reach, near);
       const std::size_t first = hits.size();
-      std::vector<WallHit> edges;
+      edges.clear();
       for (int t : near) {
         const Triangle& tri = meshes_[m].mesh.triangles()[t];
         const auto c = triangleContact(a, tri);
@@ -285,7 +279,12 @@ void DemSolver::wallForces() {
         if (!covered) hits.push_back(e);
       }
     }
-    Out& o = out[i];
+    WallSum& o = out[i];
+    o.records.clear();
+    o.force.setZero();
+    o.torque.setZero();
+    o.max_ratio = 0.0;
+    o.energy = 0.0;
     const PairProperties props = wallProperties(i);
     const BodyMotion wall{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
     for (const WallHit& h : hits) {
@@ -316,7 +315,8 @@ void DemSolver::wallForces() {
     }
     std::sort(o.records.begin(), o.records.end(), [](const Record& x, const Record& y) { return x.key < y.key; });
   });
-  std::vector<Record> records;
+  std::vector<Record> records = std::move(spare_wall_records_);
+  records.clear();
   for (std::size_t i = 0; i < n; ++i) {
     particles_.force[i] += out[i].force;
     particles_.torque[i] += out[i].torque;
@@ -325,6 +325,7 @@ void DemSolver::wallForces() {
     diagnostics_.elastic_energy += out[i].energy;
     records.insert(records.end(), out[i].records.begin(), out[i].records.end());
   }
+  spare_wall_records_ = std::move(wall_records_);
   wall_records_ = std::move(records);
 }
 

@@ -111,14 +111,31 @@ class DemSolver {
   PairProperties wallProperties(std::size_t i) const;
   const ContactHistory* findHistory(const std::vector<Record>& records, std::uint64_t key) const;
 
+  // Per-step scratch, kept so that a step allocates nothing once the run has warmed up.
+  struct PairSlot {
+    bool touching = false;
+    ContactResult result;
+    ContactHistory history;
+    double overlap_ratio = 0.0;
+    int iterations = 0;
+  };
+  struct WallSum {
+    std::vector<Record> records;
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    double max_ratio = 0.0, energy = 0.0;
+  };
+
   DemSettings settings_;
   DemParticles particles_;
+  std::vector<PairSlot> pair_slots_;
+  std::vector<WallSum> wall_sums_;
   Domain domain_;
   ContactModel model_;
   BroadPhase broad_phase_;
   std::vector<PlaneWall> planes_;
   std::vector<MeshWall> meshes_;
   std::vector<Record> pair_records_, wall_records_;
+  std::vector<Record> spare_pair_records_, spare_wall_records_;  // last step's, reused as buffers
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
   std::vector<Vec3> pairs_built_at_;  // positions when pairs_ was built; empty: stale
   double pairs_skin_ = 0.0;
