@@ -45,7 +45,7 @@ void appendDemProblems(const Scene& s, const std::function<std::string(const std
     need(s.number("column.height") >= 2.0 * dmax, "column.height", "holds fewer than two particles",
          "a number >= " + fmt(2.0 * dmax));
   }
-  if (setup == "column_collapse")
+  if (setup == "column_collapse" || setup == "repose")
     need(s.number("column.floor_length") > 1.5 * s.number("column.width"), "column.floor_length",
          "leaves no room to run out", "a number > 1.5 column.width (" + fmt(1.5 * s.number("column.width")) + ")");
   if (!(s.number("loading.gravity") > 0.0) && setup != "packing")
@@ -102,6 +102,8 @@ DemScene demSceneFrom(const Scene& s, const std::filesystem::path& scene_file) {
   out.output_interval = s.number("output.interval");
   out.history_interval = s.number("output.history_interval");
   out.gravity = s.number("loading.gravity");
+  out.gate_speed = s.number("repose.gate_speed");
+  if (!(out.gate_speed > 0.0)) out.gate_speed = 0.2 * std::sqrt(std::max(out.gravity, 1e-3) * out.particles.diameter);
   out.write_shapes = std::get<bool>(s.value("output.dem_shapes"));
   const std::string mesh = str("walls.mesh");
   if (!mesh.empty()) {

@@ -13,7 +13,7 @@
 namespace landslide::app {
 
 struct DemScene {
-  std::string setup;  // column_collapse, packing, incline
+  std::string setup;  // column_collapse, packing, incline, repose
   dem::DemSettings settings;
   dem::ParticleDistribution particles;
   unsigned seed = 1;
@@ -21,6 +21,7 @@ struct DemScene {
   double incline_angle_deg = 20.0, incline_length = 0.5;
   double settle_time = 2.0, end_time = 10.0, output_interval = 0.25, history_interval = 0.01;
   double gravity = 9.81;
+  double gate_speed = 0.0;  // repose: m/s, resolved (never 0)
   std::filesystem::path mesh;  // empty: none
   bool write_shapes = false;
 };

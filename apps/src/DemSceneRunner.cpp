@@ -18,6 +18,7 @@
 #include "DemVtuWriter.hpp"
 #include "MeshFile.hpp"
 #include "landslide/coupling/DepositMeasures.hpp"
+#include "landslide/coupling/GrainFill.hpp"
 #include "landslide/dem/ContactGeometry.hpp"
 #include "landslide/io/DemCheckpoint.hpp"
 
@@ -151,6 +152,60 @@ Vec3 inclineNormal(const DemScene& ds) {
   return {std::sin(th), std::cos(th), 0.0};
 }
 
+// The heap of the repose set-up. Its free surface: the highest grain top in columns one mean diameter
+// wide from the back wall to the deposit front. The angle: a least-squares line through the columns
+// whose surface lies between 20% and 80% of the apex height (the highest column), the part of the heap
+// away from the apex at the back wall and from the toe, where single grains that rolled out lie in a
+// thin tail. The solid fraction: the grain volume of the centres more than d below that line and
+// above y = d, inside the fitted x range, over that region's area times the slice.
+nlohmann::json reposeMeasure(const DemParticles& p, const DemScene& ds) {
+  const double d = ds.particles.diameter, W = ds.slice_thickness;
+  const double front = depositFront(p, 2.0 * d).x;
+  const int bins = std::max(1, static_cast<int>(std::ceil(front / d)));
+  std::vector<double> top(bins, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int b = static_cast<int>(std::floor(p.position[i].x() / d));
+    if (b >= 0 && b < bins) top[b] = std::max(top[b], topOf(p, i));
+  }
+  const double apex = *std::max_element(top.begin(), top.end());
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  std::vector<std::pair<double, double>> used;
+  for (int b = 0; b < bins; ++b) {
+    const double x = (b + 0.5) * d;
+    if (top[b] < 0.2 * apex || top[b] > 0.8 * apex) continue;
+    used.emplace_back(x, top[b]);
+    sx += x, sy += top[b], sxx += x * x, sxy += x * top[b];
+    ++n;
+  }
+  nlohmann::json j = {{"front_m", front}, {"apex_height_m", apex}, {"fit_columns", n}, {"gate_speed_m_s", ds.gate_speed}};
+  if (n < 3) {
+    j["angle_deg"] = nullptr;
+    j["solid_fraction"] = nullptr;
+    j["warning"] = "fewer than three surface columns to fit: the heap is too small for its grains";
+    return j;
+  }
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), icpt = (sy - slope * sx) / n;
+  double rss = 0.0;
+  for (const auto& [x, y] : used) rss += std::pow(y - (icpt + slope * x), 2);
+  const double x0 = used.front().first - 0.5 * d, x1 = used.back().first + 0.5 * d;
+  double vol = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& c = p.position[i];
+    if (c.x() >= x0 && c.x() <= x1 && c.y() > d && c.y() < icpt + slope * c.x() - d) vol += p.shape[i].volume();
+  }
+  auto height = [&](double x) { return std::max(0.0, icpt + slope * x - 2.0 * d); };
+  const double area = 0.5 * (height(x0) + height(x1)) * (x1 - x0);
+  j["angle_deg"] = std::atan(-slope) * 180.0 / M_PI;
+  j["fit_rms_m"] = std::sqrt(rss / n);
+  j["toe_m"] = slope < 0.0 ? -icpt / slope : front;  // where the fitted line meets the floor
+  j["solid_fraction"] = area > 0.0 ? nlohmann::json(vol / (area * W)) : nlohmann::json(nullptr);
+  j["reached_end_wall"] = front >= ds.floor_length - d;
+  if (j["reached_end_wall"].get<bool>())
+    j["warning"] = "the heap reached the end wall: its angle is not that of a free heap; lengthen column.floor_length";
+  return j;
+}
+
 // The grains and walls of a scene at its start.
 DemSolver buildSolver(const DemScene& ds) {
   std::mt19937 rng(ds.seed);
@@ -178,8 +233,15 @@ DemSolver buildSolver(const DemScene& ds) {
   } else {
     solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
     solver.addPlane({"back", Vec3::Zero(), Vec3::UnitX(), true});
-    solver.addPlane({"gate", Vec3(L0, 0, 0), -Vec3::UnitX(), true});
-    if (ds.setup == "column_collapse") solver.addPlane({"end", Vec3(ds.floor_length, 0, 0), -Vec3::UnitX(), true});
+    if (ds.setup == "repose") {
+      // A gate that can be lifted: a plate at x = L0, far taller than the column, moved up by the driver.
+      const std::vector<coupling::Point2> plate{{L0, 0.0}, {L0, 50.0 * H0}};
+      solver.addMesh({"gate", coupling::extrudeRing(plate, false, -W, 2.0 * W), true});
+    } else {
+      solver.addPlane({"gate", Vec3(L0, 0, 0), -Vec3::UnitX(), true});
+    }
+    if (ds.setup == "column_collapse" || ds.setup == "repose")
+      solver.addPlane({"end", Vec3(ds.floor_length, 0, 0), -Vec3::UnitX(), true});
   }
   if (!ds.mesh.empty()) solver.addMesh({"mesh", readMeshFile(ds.mesh), true});
   return solver;
@@ -213,6 +275,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
     progress = setup.dem_restart->progress;
     const std::vector<std::string> phases = ds.setup == "incline"   ? std::vector<std::string>{"incline", "done"}
                                             : ds.setup == "packing" ? std::vector<std::string>{"settle", "done"}
+                                            : ds.setup == "repose"  ? std::vector<std::string>{"settle", "lift", "runout", "done"}
                                                                     : std::vector<std::string>{"settle", "runout", "done"};
     if (std::find(phases.begin(), phases.end(), progress.phase) == phases.end())
       throw std::invalid_argument("the checkpoint's phase '" + progress.phase + "' is not one of dem.setup '" +
@@ -278,7 +341,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
     if (progress.phase == "settle") {
       progress.settle_rest_reached = solver.continueUntilRest(ds.settle_time, after_step);
       progress.settle_end_time = solver.time();
-      if (ds.setup == "column_collapse") {
+      if (ds.setup == "column_collapse" || ds.setup == "repose") {
         // Trim the column to H0 and release it.
         DemParticles& p = solver.mutableParticles();
         std::vector<bool> keep(p.size());
@@ -292,11 +355,32 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
         }
         progress.initial_height = maxTop(p);
         progress.release_time = solver.time();
-        solver.setPlaneActive("gate", false);
-        progress.phase = "runout";
+        if (ds.setup == "repose") {
+          progress.phase = "lift";
+        } else {
+          solver.setPlaneActive("gate", false);
+          progress.phase = "runout";
+        }
         recorder.snapshot(solver);
       } else {
         progress.phase = "done";
+      }
+    }
+    if (progress.phase == "lift") {
+      // The gate rises at gate_speed from the release, its place a function of time alone (so a restart
+      // puts it back exactly), until its lower edge clears the column; then it is taken away.
+      const Vec3 up(0.0, ds.gate_speed, 0.0);
+      const double clear = progress.initial_height + 2.0 * ds.particles.diameter;
+      const double end = std::max(progress.release_time, ds.end_time);
+      auto lift = [&] { return (solver.time() - progress.release_time) * ds.gate_speed; };
+      while (lift() < clear && solver.time() < end) {
+        solver.moveMesh("gate", lift() * Vec3::UnitY(), up);
+        solver.step();
+        after_step(solver);
+      }
+      if (lift() >= clear) {
+        solver.setMeshActive("gate", false);
+        progress.phase = "runout";
       }
     }
     if (progress.phase == "runout") {
@@ -371,6 +455,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
     if (f.x >= ds.floor_length - ds.particles.diameter)
       summary["warning"] = "the deposit reached the end wall; lengthen column.floor_length";
   }
+  if (ds.setup == "repose" && out.ok && progress.phase == "done") summary["repose"] = reposeMeasure(p, ds);
   if (!out.ok) summary["error"] = out.error;
   try {
     recorder.writeHistory();

@@ -138,9 +138,13 @@ std::vector<KeySpec> buildKeys() {
   k.push_back(stages);
 
   // DEM scenes (solver: dem).
-  k.push_back(choice("dem.setup", "column_collapse", {"column_collapse", "packing", "incline"},
+  k.push_back(choice("dem.setup", "column_collapse", {"column_collapse", "packing", "incline", "repose"},
                      "column_collapse: settle a column behind a gate, lift it, run out to rest; packing: pour into a "
-                     "box of width column.width and settle; incline: one particle released on a plane"));
+                     "box of width column.width and settle; incline: one particle released on a plane; repose: the "
+                     "column's gate lifted slowly (repose.gate_speed), the heap's angle of repose measured"));
+  k.push_back(number("repose.gate_speed", "0", 0.0, std::nullopt, "m/s",
+                     "speed at which the repose set-up lifts its gate; 0: 0.2 sqrt(g d) (slow: the column drains "
+                     "quasi-statically into a heap)"));
   k.push_back(positive("dem.slice_thickness", "0.04", "m",
                        "thickness of the quasi-2D slice, periodic in z; at least twice the largest particle"));
   k.push_back(number("dem.time_step_fraction", "0.1", 0.0, 0.3, "",

@@ -48,8 +48,11 @@ transition:
 # (soft against rock, as DEM practice allows: it sets the time step, not the run-out). Grain friction
 # 0.2: an assembly of such grains has a bulk friction angle well above the grain's (interlocking), so
 # tan(20 deg) = 0.36 per contact would make the soil far stronger than phi = 20 deg; 0.2 on the slip
-# plane too, and a little rolling resistance for the rounded grains. Not yet calibrated against an
-# angle of repose (see the closing note of the pipeline issue).
+# plane too, and a little rolling resistance for the rounded grains. Measured with dem.setup: repose on
+# grains of the same size, shapes and contacts (467 grains, 1.5 m slice): angle of repose 14.8 deg, below
+# the soil's phi = 20 deg; at friction 0.1 the heap ran out to the end wall of a 12 m floor (well under
+# 10 deg). The paper's Figure 6 (half the mass on the floor, 2.5 m/s 4 s after failure) is reached near
+# friction 0.1 (0.40 on the slip plane, 2.65 m/s), i.e. by grains far weaker than the soil.
 contact:
   normal: linear
   tangential: linear

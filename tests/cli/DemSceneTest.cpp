@@ -1,6 +1,6 @@
 // DEM scenes through `landslide run`: column collapse (run-out and deposit in summary.json, readable
-// VTU with orientation and shape arrays), packing, an incline on an STL mesh, bad DEM input, and the
-// DEM guard stopping a run while keeping the last good state.
+// VTU with orientation and shape arrays), the repose heap (angle against friction), packing, an incline
+// on an STL mesh, bad DEM input, and the DEM guard stopping a run while keeping the last good state.
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -225,4 +225,37 @@ TEST(DemScene, GuardStopsARunAndKeepsTheLastGoodSnapshot) {
   const auto s = nlohmann::json::parse(readAll(out / "summary.json"));
   EXPECT_EQ(s["status"], "numerical_failure");
   EXPECT_FALSE(lastVtu(out / "dem").empty());
+}
+
+// The repose set-up: a column drained into a heap by a slowly lifted gate. The measured angle rises
+// clearly with the grains' friction (rolling resistance 0.1; measured at this size: mu 0.5 20.2-22.8 deg
+// over seeds and builds, mu 0.2 13.8-15.6, mu 0.1 3.3), lies in the broad range of DEM spheres with rolling resistance and of glass beads
+// (15-35 deg; Zhou et al. 2002, Powder Technol. 125: 45-54), and the heap's interior is packed between
+// random loose and random close packing. Not asserted: two seeds within 1.5 deg (the goal); at
+// this size (~380 grains in a 3-grain slice) runs differ by up to 2.6 deg (closing note).
+TEST(DemScene, ReposeAngleRisesWithFrictionAndTheHeapIsRandomlyPacked) {
+  const fs::path dir = freshScratch("dem_repose");
+  auto run = [&](const std::string& name, const std::string& sets) {
+    const auto r = runLandslide("run " + kScenes + "dem_repose.yaml --out " + (dir / name).string() +
+                                    " --set column.width=0.08 --set column.height=0.16 --set output.interval=1 " + sets,
+                                dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    const auto s = nlohmann::json::parse(readAll(dir / name / "summary.json"));
+    EXPECT_TRUE(s.contains("repose")) << s.dump(2);
+    std::printf("%s: angle of repose %.2f deg, solid fraction %.3f, %d surface columns fitted (rms %.4f m), %ld grains\n",
+                name.c_str(), s["repose"]["angle_deg"].get<double>(), s["repose"]["solid_fraction"].get<double>(),
+                s["repose"]["fit_columns"].get<int>(), s["repose"]["fit_rms_m"].get<double>(),
+                s["particles"]["count"].get<long>());
+    EXPECT_FALSE(s["repose"]["reached_end_wall"].get<bool>());
+    return s["repose"];
+  };
+  const auto rough = run("mu05", ""), slick = run("mu01", "--set contact.friction=0.1 --set contact.wall_friction=0.1");
+  const double t = rough["angle_deg"].get<double>();
+  EXPECT_GT(t, 15.0);
+  EXPECT_LT(t, 35.0);
+  EXPECT_LT(slick["angle_deg"].get<double>(), t - 4.0);
+  for (const auto& s : {rough, slick}) {
+    EXPECT_GT(s["solid_fraction"].get<double>(), 0.5);
+    EXPECT_LT(s["solid_fraction"].get<double>(), 0.645);
+  }
 }

@@ -24,6 +24,8 @@ struct WallHit {
   bool face;
   Vec3 plane_normal;  // face contacts: the triangle's plane, to drop duplicates across a flat mesh
   double plane_offset;
+  Vec3 shift = Vec3::Zero();     // a moving mesh: geometry is in the mesh's own frame, shifted by this
+  Vec3 velocity = Vec3::Zero();  // the wall's velocity
 };
 }  // namespace
 
@@ -57,6 +59,8 @@ double DemSolver::collisionTime() const {
 }
 
 std::size_t DemSolver::addPlane(PlaneWall wall) {
+  if (planes_.size() + meshes_.size() >= 255)
+    throw std::invalid_argument("a DEM scene may have at most 255 walls (planes and meshes)");
   wall.normal.normalize();
   planes_.push_back(std::move(wall));
   forces_valid_ = false;
@@ -64,6 +68,12 @@ std::size_t DemSolver::addPlane(PlaneWall wall) {
 }
 
 std::size_t DemSolver::addMesh(MeshWall wall) {
+  // A wall contact's key holds the wall in 8 bits and the triangle in 24 (wallKey).
+  if (wall.mesh.triangles().size() >= (std::size_t(1) << 24))
+    throw std::invalid_argument("DEM mesh wall '" + wall.name + "' has " + std::to_string(wall.mesh.triangles().size()) +
+                                " triangles; at most 16,777,215 are allowed");
+  if (planes_.size() + meshes_.size() >= 255)
+    throw std::invalid_argument("a DEM scene may have at most 255 walls (planes and meshes)");
   meshes_.push_back(std::move(wall));
   forces_valid_ = false;
   return meshes_.size() - 1;
@@ -73,6 +83,22 @@ void DemSolver::setPlaneActive(const std::string& name, bool active) {
   for (auto& p : planes_)
     if (p.name == name) p.active = active;
   forces_valid_ = false;
+}
+
+void DemSolver::setMeshActive(const std::string& name, bool active) {
+  for (auto& m : meshes_)
+    if (m.name == name) m.active = active;
+  forces_valid_ = false;
+}
+
+void DemSolver::moveMesh(const std::string& name, const Vec3& offset, const Vec3& velocity) {
+  for (auto& m : meshes_)
+    if (m.name == name) {
+      m.offset = offset;
+      m.velocity = velocity;
+    }
+  // Forces already computed stand (as for a wall moved within the step); the move takes effect at the
+  // next force evaluation, so a slowly driven wall costs no extra evaluation per step.
 }
 
 DemParticles& DemSolver::mutableParticles() {
@@ -246,14 +272,18 @@ void DemSolver::wallForces() {
     }
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
       if (!meshes_[m].active) continue;
-      meshes_[m].mesh.query(p.position[i], reach, near);
+      // In the mesh's own frame: the particle shifted back by the mesh's offset.
+      const MeshWall& mw = meshes_[m];
+      const BodyPose local{a.shape, a.centre - mw.offset, a.rotation};
+      mw.mesh.query(local.centre, reach, near);
       const std::size_t first = hits.size();
       edges.clear();
       for (int t : near) {
-        const Triangle& tri = meshes_[m].mesh.triangles()[t];
-        const auto c = triangleContact(a, tri);
+        const Triangle& tri = mw.mesh.triangles()[t];
+        const auto c = triangleContact(local, tri);
         if (!c) continue;
-        WallHit h{wallKey(i, planes_.size() + m, t), c->geometry, c->face, tri.normal, tri.normal.dot(tri.v0)};
+        WallHit h{wallKey(i, planes_.size() + m, t), c->geometry, c->face, tri.normal, tri.normal.dot(tri.v0),
+                  mw.offset, mw.velocity};
         if (!c->face) {
           edges.push_back(h);
           continue;
@@ -303,9 +333,12 @@ void DemSolver::wallForces() {
             break;
           }
       }
+      ContactGeometry geometry = h.geometry;
+      geometry.point += h.shift;
       BodyMotion wall_at = wall;
-      wall_at.centre = h.geometry.point;
-      const ContactResult r = model_.evaluate(h.geometry, {p.position[i], p.velocity[i], p.angular_velocity[i]},
+      wall_at.centre = geometry.point;
+      wall_at.velocity = h.velocity;
+      const ContactResult r = model_.evaluate(geometry, {p.position[i], p.velocity[i], p.angular_velocity[i]},
                                               wall_at, props, dt_, history);
       o.force += r.force_on_a;
       o.torque += r.torque_on_a;

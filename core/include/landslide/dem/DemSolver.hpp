@@ -55,6 +55,11 @@ class DemSolver {
   std::size_t addPlane(PlaneWall wall);
   std::size_t addMesh(MeshWall wall);
   void setPlaneActive(const std::string& name, bool active);
+  void setMeshActive(const std::string& name, bool active);
+  // Places a mesh wall at `offset` from where it was added, moving at `velocity` (the driver of a
+  // set-up moves it, as a function of time, so that a restart puts it back exactly). Takes effect at the
+  // next force evaluation (mid-step), not on forces already computed.
+  void moveMesh(const std::string& name, const Vec3& offset, const Vec3& velocity);
   const std::vector<PlaneWall>& planes() const { return planes_; }
   const std::vector<MeshWall>& meshes() const { return meshes_; }
 

@@ -18,6 +18,10 @@ struct MeshWall {
   std::string name;
   TriangleMesh mesh;
   bool active = true;
+  // A rigidly translating mesh (a gate being lifted): its triangles stand at mesh + offset and move
+  // at `velocity`, which the contact law sees as the wall's motion.
+  Vec3 offset = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
 };
 
 }  // namespace landslide::dem
