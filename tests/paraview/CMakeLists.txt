@@ -1,7 +1,11 @@
 # The ParaView plugin under pvbatch, on a failed run of the reference slope made by a fixture.
 find_program(PVBATCH_EXECUTABLE pvbatch)
 if(NOT PVBATCH_EXECUTABLE OR NOT LANDSLIDE_HAVE_PARAVIEW)
-  message(STATUS "Landslide: pvbatch or the plugin missing, plugin tests skipped")
+  # Reported by ctest as skipped (not run), never silently absent from the count.
+  message(STATUS "Landslide: pvbatch or the plugin missing, plugin tests will be reported as skipped")
+  add_test(NAME paraview.plugin_filters
+    COMMAND sh -c "echo 'SKIPPED: pvbatch or the ParaView plugin is missing (install python3-paraview and paraview-dev, then reconfigure)'; exit 77")
+  set_tests_properties(paraview.plugin_filters PROPERTIES LABELS paraview SKIP_RETURN_CODE 77)
   return()
 endif()
 set(run_dir "${CMAKE_CURRENT_BINARY_DIR}/failed_run")

@@ -8,4 +8,4 @@ add_executable(unit_tests
   SuperQuadricTest.cpp
 )
 target_link_libraries(unit_tests PRIVATE Landslide::core GTest::gtest_main)
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
