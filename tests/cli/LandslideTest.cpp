@@ -134,3 +134,27 @@ TEST(LandslideStable, GrainsLargerThanTheMobilisedRegionGetAClearError) {
   EXPECT_FALSE(fs::exists(dir / "run" / "dem.pvd"));
   fs::remove_all(dir);
 }
+
+// A landslide stopped in its SPH phase (time.end before the failure, so the detector decided "stable"
+// at time.end) and restarted from that checkpoint with a later end re-decides, fails at the same time
+// and hands over the same grains: the deposit, the DEM history and the last DEM snapshot are the
+// unbroken run's, bit for bit. (A restart inside the DEM phase is not built yet: the closing note.)
+TEST(LandslideRestart, RestartInTheSphPhaseRepeatsTheUnbrokenRunBitForBit) {
+  const fs::path dir = freshScratch("landslide_restart");
+  const std::string shortRun = kCoarse + " --set runout.max_time=1 --quiet";
+  ASSERT_EQ(runLandslide(kScene + " --out " + (dir / "whole").string() + shortRun, dir).status, 0);
+  ASSERT_EQ(runLandslide(kScene + " --out " + (dir / "first").string() + shortRun + " --set time.end=1.8", dir).status, 0);
+  EXPECT_EQ(summaryOf(dir / "first")["status"], "stable");  // undecided at 1.8 s: stable by time.end
+  const CommandResult second = runLandslide("run --restart " + (dir / "first" / "checkpoint.h5").string() +
+                                                " --out " + (dir / "second").string() + " --set time.end=6 --quiet",
+                                            dir);
+  ASSERT_EQ(second.status, 0) << second.err;
+  const auto whole = summaryOf(dir / "whole"), again = summaryOf(dir / "second");
+  EXPECT_EQ(again["status"], "failed");
+  EXPECT_EQ(again["failure"]["time_s"], whole["failure"]["time_s"]);  // bitwise: the same number
+  EXPECT_EQ(again["transition"], whole["transition"]);
+  EXPECT_EQ(again["runout"], whole["runout"]);
+  EXPECT_EQ(again["deposit"], whole["deposit"]);
+  for (const char* f : {"analysis/deposit_profile.csv", "dem_history.csv", "dem/000004.vtu"})
+    EXPECT_EQ(readAll(dir / "second" / f), readAll(dir / "whole" / f)) << f;
+}
