@@ -441,7 +441,12 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   if (ds.setup == "column_collapse" && out.ok) {
     const coupling::DepositFront f = depositFront(p, 2.0 * ds.particles.diameter);
     const double a = progress.initial_height / L0;
-    summary["runout"] = {{"initial_length_m", L0}, {"final_length_m", f.x}, {"normalised", (f.x - L0) / L0}};
+    // A deposit at the end wall was stopped by it: its run-out is only a lower bound.
+    const bool at_end = f.x >= ds.floor_length - ds.particles.diameter;
+    summary["runout"] = {{"initial_length_m", L0},
+                         {"final_length_m", f.x},
+                         {"normalised", (f.x - L0) / L0},
+                         {"reached_end_wall", at_end}};
     summary["deposit"] = {{"final_height_m", maxTop(p)},
                           {"initial_height_m", progress.initial_height},
                           {"aspect_ratio", a},
@@ -452,10 +457,17 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
     summary["release"] = {{"time_s", progress.release_time},
                           {"rest_reached", progress.runout_rest_reached},
                           {"duration_s", solver.time() - progress.release_time}};
-    if (f.x >= ds.floor_length - ds.particles.diameter)
-      summary["warning"] = "the deposit reached the end wall; lengthen column.floor_length";
+    if (at_end) {
+      summary["warning"] = "the deposit reached the end wall at column.floor_length = " + std::to_string(ds.floor_length) +
+                           " m: the run-out is only a lower bound; lengthen column.floor_length";
+      std::cerr << "warning: " << summary["warning"].get<std::string>() << "\n";
+    }
   }
-  if (ds.setup == "repose" && out.ok && progress.phase == "done") summary["repose"] = reposeMeasure(p, ds);
+  if (ds.setup == "repose" && out.ok && progress.phase == "done") {
+    summary["repose"] = reposeMeasure(p, ds);
+    if (summary["repose"].contains("warning"))
+      std::cerr << "warning: " << summary["repose"]["warning"].get<std::string>() << "\n";
+  }
   if (!out.ok) summary["error"] = out.error;
   try {
     recorder.writeHistory();

@@ -76,6 +76,7 @@ TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
   EXPECT_NEAR(ro["initial_length_m"].get<double>(), 0.1, 1e-12);
   const double L = ro["final_length_m"].get<double>(), n = ro["normalised"].get<double>();
   EXPECT_NEAR(n, (L - 0.1) / 0.1, 1e-12);
+  EXPECT_FALSE(ro["reached_end_wall"].get<bool>());
   EXPECT_TRUE(s["settle"]["rest_reached"].get<bool>());
   EXPECT_TRUE(s["release"]["rest_reached"].get<bool>());
   const double a = s["deposit"]["aspect_ratio"].get<double>();
@@ -116,6 +117,20 @@ TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
   for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) ymin = std::min(ymin, g->GetPoint(i)[1]);
   EXPECT_GT(ymin, 0.4 * 0.009);
   EXPECT_LT(ymin, 0.0055 * 1.1);
+}
+
+// A column whose deposit is stopped by the end wall says so: its run-out is only a lower bound.
+TEST(DemScene, DepositStoppedByTheEndWallIsFlaggedAndWarned) {
+  const fs::path dir = freshScratch("dem_end_wall");
+  // L0 = H0 = 0.1 m on a 0.16 m floor: the collapse of an a = 1 column runs out ~2 L0 in the open.
+  const auto r = runLandslide("run " + kScenes + "dem_column_collapse.yaml --out " + (dir / "run").string() +
+                                  " --set column.floor_length=0.16 --set output.interval=1",
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(readAll(dir / "run" / "summary.json"));
+  EXPECT_TRUE(s["runout"]["reached_end_wall"].get<bool>()) << s["runout"].dump();
+  EXPECT_NE(s.value("warning", "").find("lower bound"), std::string::npos);
+  EXPECT_NE(r.err.find("warning: the deposit reached the end wall"), std::string::npos) << r.err;
 }
 
 TEST(DemScene, PackedSpheresReachARandomPackingSolidFraction) {
