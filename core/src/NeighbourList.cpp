@@ -18,11 +18,7 @@ NeighbourList::NeighbourList(const Domain& domain, double cutoff, double skin)
 }
 
 bool NeighbourList::needsRebuild(const std::vector<Vec3>& positions) const {
-  if (built_positions_.size() != positions.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < positions.size(); ++i)
-    if (domain_.separation(positions[i], built_positions_[i]).squaredNorm() > limit2) return true;
-  return false;
+  return domain_.anyMovedFurtherThan(positions, built_positions_, 0.5 * skin_);
 }
 
 bool NeighbourList::update(const std::vector<Vec3>& positions) {

@@ -1,6 +1,7 @@
 #pragma once
 // Spatial dimension and the periodic transverse direction of a 3D slice.
 #include <cmath>
+#include <vector>
 
 #include "landslide/Types.hpp"
 
@@ -16,6 +17,15 @@ struct Domain {
     Vec3 r = xa - xb;
     if (periodic_z) r.z() -= width * std::round(r.z() / width);
     return r;
+  }
+  // A Verlet list's rebuild test: true when the two position sets differ in length or some point
+  // moved further than `distance` from `then` (minimum image in z).
+  bool anyMovedFurtherThan(const std::vector<Vec3>& now, const std::vector<Vec3>& then, double distance) const {
+    if (now.size() != then.size()) return true;
+    const double limit2 = distance * distance;
+    for (std::size_t i = 0; i < now.size(); ++i)
+      if (separation(now[i], then[i]).squaredNorm() > limit2) return true;
+    return false;
   }
   // Maps a position back into [0, width) in z.
   void wrap(Vec3& x) const {

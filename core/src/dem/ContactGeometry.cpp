@@ -67,10 +67,10 @@ struct WorldSupport {
     return supportWorld(*pose, n);
   }
   bool analytic() const { return kind != Kind::general; }
-  // ds/dn at a unit n, given s = s(n).
+  // ds/dn at a unit n, given s = s(n); for the ellipsoid w = sqrt(n.M n) = n.s.
   Mat3 jacobian(const Vec3& n, const Vec3& s) const {
     if (kind == Kind::sphere) return radius * (Mat3::Identity() - n * n.transpose());
-    return (m - s * s.transpose()) / std::sqrt(n.dot(m * n));
+    return (m - s * s.transpose()) / n.dot(s);
   }
 };
 

@@ -58,9 +58,14 @@ double DemSolver::collisionTime() const {
   return std::min(model_.normalLaw().collisionTime(pair, v), model_.normalLaw().collisionTime(wall, v));
 }
 
-std::size_t DemSolver::addPlane(PlaneWall wall) {
+void DemSolver::requireRoomForWall() const {
+  // A wall contact's key holds the wall in 8 bits (wallKey).
   if (planes_.size() + meshes_.size() >= 255)
     throw std::invalid_argument("a DEM scene may have at most 255 walls (planes and meshes)");
+}
+
+std::size_t DemSolver::addPlane(PlaneWall wall) {
+  requireRoomForWall();
   wall.normal.normalize();
   planes_.push_back(std::move(wall));
   forces_valid_ = false;
@@ -68,12 +73,11 @@ std::size_t DemSolver::addPlane(PlaneWall wall) {
 }
 
 std::size_t DemSolver::addMesh(MeshWall wall) {
-  // A wall contact's key holds the wall in 8 bits and the triangle in 24 (wallKey).
+  requireRoomForWall();
+  // ... and the triangle in 24.
   if (wall.mesh.triangles().size() >= (std::size_t(1) << 24))
     throw std::invalid_argument("DEM mesh wall '" + wall.name + "' has " + std::to_string(wall.mesh.triangles().size()) +
                                 " triangles; at most 16,777,215 are allowed");
-  if (planes_.size() + meshes_.size() >= 255)
-    throw std::invalid_argument("a DEM scene may have at most 255 walls (planes and meshes)");
   meshes_.push_back(std::move(wall));
   forces_valid_ = false;
   return meshes_.size() - 1;
@@ -122,13 +126,7 @@ void DemSolver::scaleMotion(double factor) {
 
 void DemSolver::updateCandidatePairs() {
   const auto& x = particles_.position;
-  bool stale = pairs_built_at_.size() != x.size();
-  if (!stale) {
-    const double limit2 = 0.25 * pairs_skin_ * pairs_skin_;
-    for (std::size_t i = 0; i < x.size() && !stale; ++i)
-      stale = domain_.separation(x[i], pairs_built_at_[i]).squaredNorm() > limit2;
-  }
-  if (!stale) return;
+  if (!domain_.anyMovedFurtherThan(x, pairs_built_at_, 0.5 * pairs_skin_)) return;
   pairs_skin_ = settings_.neighbour_skin * particles_.maxBoundingRadius();
   broad_phase_.candidatePairs(particles_, domain_, pairs_, pairs_skin_);
   pairs_built_at_ = x;

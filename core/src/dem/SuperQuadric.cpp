@@ -52,7 +52,6 @@ SuperQuadric::SuperQuadric(const Vec3& semi_axes, double blockiness) : a_(semi_a
   bounding_radius_ = best * 1.001;
 }
 
-
 SuperQuadric SuperQuadric::scaled(double s) const {
   if (!(s > 0.0) || !std::isfinite(s)) throw std::invalid_argument("super-quadric scale must be positive and finite");
   SuperQuadric q = *this;
@@ -69,7 +68,6 @@ Vec3 SuperQuadric::inertiaPerMass() const {
   const Vec3 m2 = a_.cwiseProduct(a_) * j;
   return {m2.y() + m2.z(), m2.x() + m2.z(), m2.x() + m2.y()};
 }
-
 
 double SuperQuadric::insideOutside(const Vec3& x) const {
   if (n_ == 2.0) return x.cwiseQuotient(a_).squaredNorm();

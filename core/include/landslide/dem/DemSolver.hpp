@@ -108,6 +108,7 @@ class DemSolver {
   void computeForces();
   void pairForces();
   void updateCandidatePairs();
+  void requireRoomForWall() const;
   void wallForces();
   void bodyForces();
   void guard() const;
