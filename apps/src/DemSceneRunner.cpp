@@ -152,6 +152,9 @@ Vec3 inclineNormal(const DemScene& ds) {
   return {std::sin(th), std::cos(th), 0.0};
 }
 
+// A deposit front within a mean diameter of the end wall was stopped by it.
+bool reachesEndWall(double front, const DemScene& ds) { return front >= ds.floor_length - ds.particles.diameter; }
+
 // The heap of the repose set-up. Its free surface: the highest grain top in columns one mean diameter
 // wide from the back wall to the deposit front. The angle: a least-squares line through the columns
 // whose surface lies between 20% and 80% of the apex height (the highest column), the part of the heap
@@ -168,16 +171,10 @@ nlohmann::json reposeMeasure(const DemParticles& p, const DemScene& ds) {
     if (b >= 0 && b < bins) top[b] = std::max(top[b], topOf(p, i));
   }
   const double apex = *std::max_element(top.begin(), top.end());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int n = 0;
-  std::vector<std::pair<double, double>> used;
-  for (int b = 0; b < bins; ++b) {
-    const double x = (b + 0.5) * d;
-    if (top[b] < 0.2 * apex || top[b] > 0.8 * apex) continue;
-    used.emplace_back(x, top[b]);
-    sx += x, sy += top[b], sxx += x * x, sxy += x * top[b];
-    ++n;
-  }
+  std::vector<std::pair<double, double>> used;  // (x, surface) of the fitted columns
+  for (int b = 0; b < bins; ++b)
+    if (top[b] >= 0.2 * apex && top[b] <= 0.8 * apex) used.emplace_back((b + 0.5) * d, top[b]);
+  const int n = static_cast<int>(used.size());
   nlohmann::json j = {{"front_m", front}, {"apex_height_m", apex}, {"fit_columns", n}, {"gate_speed_m_s", ds.gate_speed}};
   if (n < 3) {
     j["angle_deg"] = nullptr;
@@ -185,6 +182,8 @@ nlohmann::json reposeMeasure(const DemParticles& p, const DemScene& ds) {
     j["warning"] = "fewer than three surface columns to fit: the heap is too small for its grains";
     return j;
   }
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& [x, y] : used) sx += x, sy += y, sxx += x * x, sxy += x * y;
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), icpt = (sy - slope * sx) / n;
   double rss = 0.0;
   for (const auto& [x, y] : used) rss += std::pow(y - (icpt + slope * x), 2);
@@ -200,7 +199,7 @@ nlohmann::json reposeMeasure(const DemParticles& p, const DemScene& ds) {
   j["fit_rms_m"] = std::sqrt(rss / n);
   j["toe_m"] = slope < 0.0 ? -icpt / slope : front;  // where the fitted line meets the floor
   j["solid_fraction"] = area > 0.0 ? nlohmann::json(vol / (area * W)) : nlohmann::json(nullptr);
-  j["reached_end_wall"] = front >= ds.floor_length - d;
+  j["reached_end_wall"] = reachesEndWall(front, ds);
   if (j["reached_end_wall"].get<bool>())
     j["warning"] = "the heap reached the end wall: its angle is not that of a free heap; lengthen column.floor_length";
   return j;
@@ -442,7 +441,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
     const coupling::DepositFront f = depositFront(p, 2.0 * ds.particles.diameter);
     const double a = progress.initial_height / L0;
     // A deposit at the end wall was stopped by it: its run-out is only a lower bound.
-    const bool at_end = f.x >= ds.floor_length - ds.particles.diameter;
+    const bool at_end = reachesEndWall(f.x, ds);
     summary["runout"] = {{"initial_length_m", L0},
                          {"final_length_m", f.x},
                          {"normalised", (f.x - L0) / L0},
