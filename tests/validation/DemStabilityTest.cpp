@@ -43,6 +43,36 @@ ParticleDistribution blockyEllipsoids() {
   return d;
 }
 
+// The settling assembly of the determinism tests: ~150 such grains on a lattice in a 0.06 m box,
+// periodic in z over 0.03 m, with floor and side walls.
+DemParticles settlingGrains() {
+  std::mt19937 rng(9);
+  DemParticles p;
+  fillLattice(p, blockyEllipsoids(), Vec3::Zero(), Vec3(0.06, 0.2, 0.03), 150, rng);
+  return p;
+}
+DemSettings settlingSettings() {
+  DemSettings s;
+  s.contact.normal_stiffness = 2e4;
+  s.periodic_z = true;
+  s.width = 0.03;
+  return s;
+}
+void addBoxWalls(DemSolver& solver) {
+  solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
+  solver.addPlane({"left", Vec3::Zero(), Vec3::UnitX(), true});
+  solver.addPlane({"right", Vec3(0.06, 0, 0), -Vec3::UnitX(), true});
+}
+// Grains whose position, orientation or angular momentum differ at all (bitwise identity is the
+// claim of the tests that use it, so exact comparison).
+std::size_t differingGrains(const DemParticles& a, const DemParticles& b) {
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    differ += a.position[i] != b.position[i] || a.orientation[i].coeffs() != b.orientation[i].coeffs() ||
+              a.angular_momentum[i] != b.angular_momentum[i];
+  return differ;
+}
+
 struct Outcome {
   bool guard_stopped = false;
   double max_kinetic = 0.0;
@@ -129,18 +159,8 @@ TEST(DemStability, CubeLikeSuperQuadricRestsOnItsFaceAtItsSemiAxis) {
 TEST(DemStability, SuperQuadricAssemblyIsBitwiseTheSameOnOneAndTwoThreads) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    std::mt19937 rng(9);
-    const ParticleDistribution d = blockyEllipsoids();
-    DemParticles p;
-    fillLattice(p, d, Vec3::Zero(), Vec3(0.06, 0.2, 0.03), 150, rng);
-    DemSettings s;
-    s.contact.normal_stiffness = 2e4;
-    s.periodic_z = true;
-    s.width = 0.03;
-    DemSolver solver(s, std::move(p));
-    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
-    solver.addPlane({"left", Vec3::Zero(), Vec3::UnitX(), true});
-    solver.addPlane({"right", Vec3(0.06, 0, 0), -Vec3::UnitX(), true});
+    DemSolver solver(settlingSettings(), settlingGrains());
+    addBoxWalls(solver);
     for (int k = 0; k < 4000; ++k) solver.step();
     return solver.particles();
   };
@@ -148,33 +168,18 @@ TEST(DemStability, SuperQuadricAssemblyIsBitwiseTheSameOnOneAndTwoThreads) {
   const DemParticles one = run(1), two = run(2);
   omp_set_num_threads(saved);
   ASSERT_EQ(one.size(), two.size());
-  std::size_t differ = 0;  // bitwise identity is the claim, so exact comparison
-  for (std::size_t i = 0; i < one.size(); ++i)
-    differ += one.position[i] != two.position[i] || one.orientation[i].coeffs() != two.orientation[i].coeffs();
-  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(differingGrains(one, two), 0u);
 }
 
 // A restart's core: the state of a frictional super-quadric assembly in the middle of settling, put
 // into a freshly built solver, carries on exactly as the original does (forces, tangential springs,
 // rolling history and quaternions all in the state); a solver with other walls refuses it.
 TEST(DemStability, SuperQuadricStateRestoredIntoAFreshSolverGoesOnBitwise) {
-  const ParticleDistribution d = blockyEllipsoids();
-  DemSettings s;
-  s.contact.normal_stiffness = 2e4;
+  DemSettings s = settlingSettings();
   s.rolling_law = "elastic_plastic";
   s.contact.rolling_friction = 0.1;
-  s.periodic_z = true;
-  s.width = 0.03;
-  auto walls = [](DemSolver& solver) {
-    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
-    solver.addPlane({"left", Vec3::Zero(), Vec3::UnitX(), true});
-    solver.addPlane({"right", Vec3(0.06, 0, 0), -Vec3::UnitX(), true});
-  };
-  std::mt19937 rng(9);
-  DemParticles p;
-  fillLattice(p, d, Vec3::Zero(), Vec3(0.06, 0.2, 0.03), 150, rng);
-  DemSolver original(s, std::move(p));
-  walls(original);
+  DemSolver original(s, settlingGrains());
+  addBoxWalls(original);
   // Until the pile is forming (grains fall from the lattice for ~0.1 s first).
   for (int k = 0; k < 20000 && original.diagnostics().pair_contacts < 40; ++k) original.step();
   std::printf("state taken at step %llu, t = %.4f s, %zu pair contacts\n",
@@ -184,7 +189,7 @@ TEST(DemStability, SuperQuadricStateRestoredIntoAFreshSolverGoesOnBitwise) {
   ASSERT_GE(saved.pair_contacts.size(), 40u) << "the grains must be in contact";
 
   DemSolver fresh(s, DemParticles{});
-  walls(fresh);
+  addBoxWalls(fresh);
   fresh.restore(saved);
   for (int k = 0; k < 3000; ++k) {
     original.step();
@@ -193,11 +198,7 @@ TEST(DemStability, SuperQuadricStateRestoredIntoAFreshSolverGoesOnBitwise) {
   EXPECT_EQ(fresh.stepCount(), original.stepCount());
   const DemParticles &a = original.particles(), &b = fresh.particles();
   ASSERT_EQ(a.size(), b.size());
-  std::size_t differ = 0;  // bitwise identity is the claim, so exact comparison
-  for (std::size_t i = 0; i < a.size(); ++i)
-    differ += a.position[i] != b.position[i] || a.orientation[i].coeffs() != b.orientation[i].coeffs() ||
-              a.angular_momentum[i] != b.angular_momentum[i];
-  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(differingGrains(a, b), 0u);
 
   DemSolver other(s, DemParticles{});
   other.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
@@ -209,20 +210,12 @@ TEST(DemStability, SuperQuadricStateRestoredIntoAFreshSolverGoesOnBitwise) {
 // and the skin did rebuild its list less often.
 TEST(DemStability, VerletSkinOfTheCandidatePairsChangesNoTrajectory) {
   auto run = [](double skin, std::uint64_t& rebuilds) {
-    std::mt19937 rng(9);
-    DemParticles p;
-    fillLattice(p, blockyEllipsoids(), Vec3::Zero(), Vec3(0.06, 0.2, 0.03), 150, rng);
-    DemSettings s;
-    s.contact.normal_stiffness = 2e4;
+    DemSettings s = settlingSettings();
     s.rolling_law = "elastic_plastic";
     s.contact.rolling_friction = 0.1;
-    s.periodic_z = true;
-    s.width = 0.03;
     s.neighbour_skin = skin;
-    DemSolver solver(s, std::move(p));
-    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
-    solver.addPlane({"left", Vec3::Zero(), Vec3::UnitX(), true});
-    solver.addPlane({"right", Vec3(0.06, 0, 0), -Vec3::UnitX(), true});
+    DemSolver solver(s, settlingGrains());
+    addBoxWalls(solver);
     for (int k = 0; k < 6000; ++k) solver.step();
     rebuilds = solver.pairListRebuilds();
     return solver.particles();
@@ -233,9 +226,5 @@ TEST(DemStability, VerletSkinOfTheCandidatePairsChangesNoTrajectory) {
               static_cast<unsigned long long>(rebuilds_none), static_cast<unsigned long long>(rebuilds_skin));
   EXPECT_LT(rebuilds_skin, rebuilds_none / 10);
   ASSERT_EQ(none.size(), skin.size());
-  std::size_t differ = 0;  // bitwise identity is the claim, so exact comparison
-  for (std::size_t i = 0; i < none.size(); ++i)
-    differ += none.position[i] != skin.position[i] || none.orientation[i].coeffs() != skin.orientation[i].coeffs() ||
-              none.angular_momentum[i] != skin.angular_momentum[i];
-  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(differingGrains(none, skin), 0u);
 }
