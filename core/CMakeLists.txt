@@ -28,6 +28,7 @@ add_library(landslide_core
   src/dem/ContactModel.cpp
   src/dem/DemParticles.cpp
   src/dem/DemSolver.cpp
+  src/dem/DemState.cpp
   src/dem/HertzLaw.cpp
   src/dem/LinearSpringDashpotLaw.cpp
   src/dem/NormalContactLaw.cpp

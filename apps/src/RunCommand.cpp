@@ -32,6 +32,7 @@ int runCommand(const RunOptions& o) {
       scene = std::move(in.scene);
       setup.restart = std::move(in.state);
       setup.dem_restart = std::move(in.dem_state);
+      setup.pipeline_restart = std::move(in.pipeline);
       setup.restart_file = o.restart;
       setup.scene_file = o.restart;
       if (isDemScene(*scene)) preflightDemScene(*scene, o.restart);

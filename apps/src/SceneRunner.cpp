@@ -72,15 +72,21 @@ bool refuseOutputDirectory(const fs::path& dir, bool force) {
 RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::string>& sets) {
   if (io::checkpointKind(checkpoint) == io::CheckpointKind::Dem) {
     io::DemCheckpoint c = io::readDemCheckpoint(checkpoint);
-    RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::nullopt, std::move(c.state)};
+    RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::nullopt, std::move(c.state),
+                    std::nullopt};
     if (!isDemScene(in.scene))
       throw io::CheckpointError(checkpoint + ": a DEM checkpoint, but the scene (with --set) is not solver: dem");
     return in;
   }
   io::Checkpoint c = io::readCheckpoint(checkpoint);
-  RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.state), std::nullopt};
+  RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.state), std::nullopt,
+                  std::move(c.pipeline)};
   if (isDemScene(in.scene))
     throw io::CheckpointError(checkpoint + ": an SPH checkpoint, but the scene (with --set) is solver: dem");
+  if (in.pipeline && !(std::get<std::string>(in.scene.value("solver")) == "sph" &&
+                       std::get<std::string>(in.scene.value("runout.method")) == "dem"))
+    throw io::CheckpointError(checkpoint + ": a landslide checkpoint in its phase '" + in.pipeline->phase +
+                              "', but the scene (with --set) is no longer a landslide (runout.method: dem)");
   return in;
 }
 

@@ -11,6 +11,7 @@
 #include "landslide/ParticleSet.hpp"
 #include "landslide/SolverState.hpp"
 #include "landslide/dem/DemState.hpp"
+#include "landslide/io/Checkpoint.hpp"
 
 namespace landslide::app {
 
@@ -20,6 +21,8 @@ struct RunSetup {
   std::string restart_file;
   bool quiet = false;
   std::optional<dem::DemState> dem_restart;  // the same for a DEM scene
+  // A landslide checkpoint written past the SPH phases: the phase to resume and its state.
+  std::optional<io::PipelineCheckpoint> pipeline_restart;
 };
 
 struct RunOutcome {
@@ -47,6 +50,7 @@ struct RestartInput {
   Scene scene;
   std::optional<SolverState> state;
   std::optional<dem::DemState> dem_state;
+  std::optional<io::PipelineCheckpoint> pipeline;
 };
 RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::string>& sets);
 

@@ -138,7 +138,7 @@ TEST(LandslideStable, GrainsLargerThanTheMobilisedRegionGetAClearError) {
 // A landslide stopped in its SPH phase (time.end before the failure, so the detector decided "stable"
 // at time.end) and restarted from that checkpoint with a later end re-decides, fails at the same time
 // and hands over the same grains: the deposit, the DEM history and the last DEM snapshot are the
-// unbroken run's, bit for bit. (A restart inside the DEM phase is not built yet: the closing note.)
+// unbroken run's, bit for bit. (A restart inside the DEM phase: the next test.)
 TEST(LandslideRestart, RestartInTheSphPhaseRepeatsTheUnbrokenRunBitForBit) {
   const fs::path dir = freshScratch("landslide_restart");
   const std::string shortRun = kCoarse + " --set runout.max_time=1 --quiet";
@@ -157,4 +157,49 @@ TEST(LandslideRestart, RestartInTheSphPhaseRepeatsTheUnbrokenRunBitForBit) {
   EXPECT_EQ(again["deposit"], whole["deposit"]);
   for (const char* f : {"analysis/deposit_profile.csv", "dem_history.csv", "dem/000004.vtu"})
     EXPECT_EQ(readAll(dir / "second" / f), readAll(dir / "whole" / f)) << f;
+}
+
+// A landslide stopped inside its DEM phase (runout.max_time) and restarted from its one checkpoint
+// (the SPH state at failure, the phases' record, the DEM grains, contacts, clock and counters) with a
+// later runout.max_time goes on exactly: the run-out, the deposit, the DEM history and a DEM snapshot
+// written after the restart are the unbroken run's, bit for bit. A checkpoint whose scene is turned
+// into something that is not a landslide is refused before anything is written.
+TEST(LandslideRestart, RestartInTheDemPhaseRepeatsTheUnbrokenRunBitForBit) {
+  const fs::path dir = freshScratch("landslide_dem_restart");
+  const std::string opts = kCoarse + " --quiet";
+  ASSERT_EQ(runLandslide(kScene + " --out " + (dir / "whole").string() + opts + " --set runout.max_time=1", dir).status, 0);
+  ASSERT_EQ(runLandslide(kScene + " --out " + (dir / "first").string() + opts + " --set runout.max_time=0.4", dir).status,
+            0);
+  const auto first = summaryOf(dir / "first");
+  ASSERT_EQ(first["phases"][3]["name"], "dem.runout");
+  EXPECT_EQ(first["phases"][3]["status"], "time_limit");
+  const CommandResult second = runLandslide("run --restart " + (dir / "first" / "checkpoint.h5").string() + " --out " +
+                                                (dir / "second").string() + " --set runout.max_time=1 --quiet",
+                                            dir);
+  ASSERT_EQ(second.status, 0) << second.err;
+  const auto whole = summaryOf(dir / "whole"), again = summaryOf(dir / "second");
+  EXPECT_EQ(again["status"], "failed");
+  EXPECT_EQ(again["restarted_from"]["phase"], "dem.runout");
+  EXPECT_EQ(again["transition"], whole["transition"]);
+  EXPECT_EQ(again["runout"], whole["runout"]);
+  EXPECT_EQ(again["deposit"], whole["deposit"]);
+  EXPECT_EQ(again["phases"].size(), whole["phases"].size());
+  EXPECT_FALSE(fs::exists(dir / "second" / "sph.pvd"));  // the SPH phases did not run again
+  for (const char* f : {"analysis/deposit_profile.csv", "dem_history.csv", "dem/000003.vtu"})
+    EXPECT_TRUE(readAll(dir / "second" / f) == readAll(dir / "whole" / f)) << f;
+
+  // The checkpoint of a run restarted in its DEM phase resumes again (one format for all phases).
+  const CommandResult third = runLandslide("run --restart " + (dir / "second" / "checkpoint.h5").string() + " --out " +
+                                               (dir / "third").string() + " --set runout.max_time=1 --quiet",
+                                           dir);
+  EXPECT_EQ(third.status, 0) << third.err;
+  EXPECT_EQ(summaryOf(dir / "third")["deposit"], whole["deposit"]);
+
+  const CommandResult refused = runLandslide("run --restart " + (dir / "first" / "checkpoint.h5").string() + " --out " +
+                                                 (dir / "refused").string() + " --set runout.method=none --quiet",
+                                             dir);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("dem.runout"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "refused"));
+  fs::remove_all(dir);
 }

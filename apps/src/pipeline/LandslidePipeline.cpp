@@ -35,17 +35,62 @@ void clearPreviousLandslide(const fs::path& dir) {
     fs::remove(dir / f, ec);
   fs::remove_all(dir / "dem", ec);
 }
+}  // namespace
+
 nlohmann::json toJson(const PhaseRecord& r) {
   return {{"name", r.name},       {"start_time_s", r.start_time_s}, {"end_time_s", r.end_time_s},
           {"wall_time_s", r.wall_time_s}, {"particles", r.particles},     {"status", r.status}};
 }
-}  // namespace
+
+PhaseRecord phaseRecordFromJson(const nlohmann::json& j) {
+  return {j.at("name").get<std::string>(),   j.at("start_time_s").get<double>(), j.at("end_time_s").get<double>(),
+          j.at("wall_time_s").get<double>(), j.at("particles").get<std::size_t>(), j.at("status").get<std::string>()};
+}
+
+nlohmann::json pipelineRecord(const RunContext& c) {
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& r : c.phases) phases.push_back(toJson(r));
+  return {{"summary", c.summary}, {"phases", phases}, {"transition", transitionRecord(*c.transition)}};
+}
+
+void resumeFromRecord(RunContext& c, const nlohmann::json& record) {
+  c.summary = record.at("summary");
+  for (const auto& r : record.at("phases")) c.phases.push_back(phaseRecordFromJson(r));
+  c.transition = transitionFromRecord(record.at("transition"));
+}
 
 RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
-  if (fs::exists(dir)) clearPreviousLandslide(dir);
+  const auto phases_to_run = landslidePhases();
+  // A checkpoint written inside a phase after the transition resumes there: the phases before it
+  // are not run again; their record comes from the checkpoint.
+  std::string resume_at;
+  if (setup.pipeline_restart) {
+    resume_at = setup.pipeline_restart->phase;
+    bool known = false;
+    for (const auto& phase : phases_to_run) known = known || (phase->name() == resume_at && resume_at == "dem.runout");
+    if (!known)
+      throw std::invalid_argument("the checkpoint resumes in phase '" + resume_at +
+                                  "'; a landslide resumes from a checkpoint only in phase 'dem.runout'");
+    if (!setup.restart) throw std::invalid_argument("the landslide checkpoint holds no SPH state");
+  }
   RunContext c{dir, scene, setup, {}, {}, false, true, "", std::nullopt, std::nullopt, std::nullopt};
-  for (const auto& phase : landslidePhases()) {
+  if (!resume_at.empty()) {
+    try {
+      resumeFromRecord(c, nlohmann::json::parse(setup.pipeline_restart->record));
+    } catch (const std::exception& e) {  // json's parse and type errors
+      throw std::invalid_argument(std::string("the checkpoint's record of the run cannot be read: ") + e.what());
+    }
+    (void)dem::particlesOf(setup.pipeline_restart->dem);  // throws std::invalid_argument on a damaged state
+  }
+  if (fs::exists(dir)) clearPreviousLandslide(dir);
+  if (!resume_at.empty()) {
+    fs::create_directories(dir);
+    writeFileAtomically(dir / "scene.yaml", scene.toYaml());
+  }
+  for (const auto& phase : phases_to_run) {
     if (c.finished || !c.ok) break;
+    if (!resume_at.empty() && phase->name() != resume_at) continue;  // ran before the checkpoint
+    resume_at.clear();
     if (!setup.quiet) std::cerr << "landslide: phase " << phase->name() << "\n";
     c.phases.push_back(phase->run(c));
   }

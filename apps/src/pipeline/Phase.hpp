@@ -68,6 +68,15 @@ struct RunContext {
   std::optional<RunoutArtifact> runout;
 };
 
+// A phase record as summary.json lists it, and back.
+nlohmann::json toJson(const PhaseRecord& r);
+PhaseRecord phaseRecordFromJson(const nlohmann::json& j);
+
+// The run's record for a checkpoint written inside a phase after the transition: the summary and phase
+// records so far and the transition's record. resumeFromRecord() puts them back into a fresh context.
+nlohmann::json pipelineRecord(const RunContext& c);
+void resumeFromRecord(RunContext& c, const nlohmann::json& record);
+
 class Phase {
  public:
   virtual ~Phase() = default;

@@ -47,6 +47,68 @@ dem::DemSettings landslideDemSettings(const Scene& s, const coupling::GrainShape
   return st;
 }
 
+namespace {
+nlohmann::json pointsJson(const std::vector<coupling::Point2>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& q : v) a.push_back({q.x, q.y});
+  return a;
+}
+std::vector<coupling::Point2> pointsFrom(const nlohmann::json& a) {
+  std::vector<coupling::Point2> v;
+  for (const auto& q : a) v.push_back({q.at(0).get<double>(), q.at(1).get<double>()});
+  return v;
+}
+nlohmann::json vecJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 vecFrom(const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); }
+}  // namespace
+
+nlohmann::json transitionRecord(const TransitionArtifact& t) {
+  return {{"slip_points", pointsJson(t.slip.points)},
+          {"slip_max_depth", t.slip.max_depth},
+          {"slip_length", t.slip.length},
+          {"region", pointsJson(t.region.vertices())},
+          {"ground_profile", pointsJson(t.ground.profile)},
+          {"ground_upper_exit_x", t.ground.upper_exit_x},
+          {"ground_lower_exit_x", t.ground.lower_exit_x},
+          {"ground_floor_end_x", t.ground.floor_end_x},
+          {"slice_thickness", t.slice_thickness},
+          {"failure_time", t.failure_time},
+          {"slope_height", t.slope_height},
+          {"sph_mass", t.sph_mass},
+          {"dem_mass", t.dem_mass},
+          {"sph_momentum", vecJson(t.sph_momentum)},
+          {"dem_momentum", vecJson(t.dem_momentum)},
+          {"fill_solid_fraction", t.fill.solid_fraction},
+          {"fill_solid_density", t.fill.solid_density},
+          {"fill_mass", t.fill.mass}};
+}
+
+TransitionArtifact transitionFromRecord(const nlohmann::json& r) {
+  TransitionArtifact t;
+  t.slip.found = true;
+  t.slip.points = pointsFrom(r.at("slip_points"));
+  t.slip.max_depth = r.at("slip_max_depth").get<double>();
+  t.slip.length = r.at("slip_length").get<double>();
+  t.region = coupling::Polygon2(pointsFrom(r.at("region")));
+  t.ground.profile = pointsFrom(r.at("ground_profile"));
+  t.ground.upper_exit_x = r.at("ground_upper_exit_x").get<double>();
+  t.ground.lower_exit_x = r.at("ground_lower_exit_x").get<double>();
+  t.ground.floor_end_x = r.at("ground_floor_end_x").get<double>();
+  t.slice_thickness = r.at("slice_thickness").get<double>();
+  t.failure_time = r.at("failure_time").get<double>();
+  t.slope_height = r.at("slope_height").get<double>();
+  t.sph_mass = r.at("sph_mass").get<double>();
+  t.dem_mass = r.at("dem_mass").get<double>();
+  t.sph_momentum = vecFrom(r.at("sph_momentum"));
+  t.dem_momentum = vecFrom(r.at("dem_momentum"));
+  t.fill.solid_fraction = r.at("fill_solid_fraction").get<double>();
+  t.fill.solid_density = r.at("fill_solid_density").get<double>();
+  t.fill.mass = r.at("fill_mass").get<double>();
+  if (t.slip.points.size() < 2 || t.ground.profile.size() < 2 || !(t.slice_thickness > 0.0))
+    throw std::invalid_argument("the checkpoint's transition record has no slip surface, ground or slice");
+  return t;
+}
+
 PhaseRecord TransitionPhase::run(RunContext& c) {
   const auto wall0 = std::chrono::steady_clock::now();
   const Scene& scene = c.scene;

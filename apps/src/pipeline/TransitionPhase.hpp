@@ -19,4 +19,10 @@ dem::DemSettings landslideDemSettings(const Scene& scene, const coupling::GrainS
                                       double solid_density);
 coupling::GrainShapeDistribution grainShapes(const Scene& scene);
 
+// The transition's record in a landslide checkpoint: what the phases after it read (slip surface,
+// region, run-out ground, slice, masses and momenta, the fill's figures), not the grains (the DEM state
+// holds those). JSON numbers round-trip exactly, so a restart reads back the same doubles.
+nlohmann::json transitionRecord(const TransitionArtifact& t);
+TransitionArtifact transitionFromRecord(const nlohmann::json& record);
+
 }  // namespace landslide::app

@@ -1,5 +1,6 @@
 #include "landslide/io/Checkpoint.hpp"
 
+#include "DemStateIo.hpp"
 #include "Hdf5File.hpp"
 
 namespace landslide::io {
@@ -63,6 +64,15 @@ void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
       writeDataset(f, "detector_speeds", H5T_NATIVE_DOUBLE, s.detector_speeds.data(), m, 1);
       writeDataset(f, "detector_displacements", H5T_NATIVE_DOUBLE, s.detector_displacements.data(), m, 1);
     }
+    if (c.pipeline) {
+      const Handle g = createGroup(f, "pipeline");
+      writeString(g.get(), "phase", c.pipeline->phase);
+      writeText(g.get(), "record", c.pipeline->record);
+      writeDemState(createGroup(g.get(), "dem").get(), c.pipeline->dem);
+      writeScalar(g.get(), "kept_count", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(c.pipeline->kept.size()));
+      for (std::size_t k = 0; k < c.pipeline->kept.size(); ++k)
+        writeDemState(createGroup(g.get(), ("kept_" + std::to_string(k)).c_str()).get(), c.pipeline->kept[k]);
+    }
   });
 }
 
@@ -118,6 +128,18 @@ Checkpoint readCheckpoint(const std::filesystem::path& path) {
     readDataset(f, path, "detector_times", H5T_NATIVE_DOUBLE, s.detector_times, m, 1);
     readDataset(f, path, "detector_speeds", H5T_NATIVE_DOUBLE, s.detector_speeds, m, 1);
     readDataset(f, path, "detector_displacements", H5T_NATIVE_DOUBLE, s.detector_displacements, m, 1);
+  }
+  if (hasLink(f, "pipeline")) {
+    const Handle g = openGroup(f, path, "pipeline");
+    PipelineCheckpoint p;
+    p.phase = readString(g.get(), path, "phase");
+    p.record = readText(g.get(), path, "record");
+    p.dem = readDemState(openGroup(g.get(), path, "dem").get(), path);
+    const auto kept = readScalar<std::uint64_t>(g.get(), path, "kept_count", H5T_NATIVE_UINT64);
+    if (kept > 64) throw CheckpointError(path.string() + ": pipeline keeps " + std::to_string(kept) + " grain sets (at most 64)");
+    for (std::uint64_t k = 0; k < kept; ++k)
+      p.kept.push_back(readDemState(openGroup(g.get(), path, ("kept_" + std::to_string(k)).c_str()).get(), path));
+    c.pipeline = std::move(p);
   }
   return c;
 }

@@ -1,5 +1,6 @@
 #include "landslide/io/DemCheckpoint.hpp"
 
+#include "DemStateIo.hpp"
 #include "Hdf5File.hpp"
 
 namespace landslide::io {
@@ -53,76 +54,60 @@ std::vector<dem::DemContactRecord> readContacts(hid_t f, const std::filesystem::
 
 }  // namespace
 
-void writeDemCheckpoint(const std::filesystem::path& path, const DemCheckpoint& c) {
-  const dem::DemState& s = c.state;
-  writeFileImage(path, [&](hid_t f) {
-    writeString(f, "format", kDemCheckpointFormatName);
-    writeScalar(f, "format_version", H5T_NATIVE_INT, c.format_version);
-    writeString(f, "software_version", c.software_version);
-    writeString(f, "scene", c.scene_yaml);
-    writeScalar(f, "time", H5T_NATIVE_DOUBLE, s.time);
-    writeScalar(f, "time_step", H5T_NATIVE_DOUBLE, s.time_step);
-    writeScalar(f, "rest_since", H5T_NATIVE_DOUBLE, s.rest_since);
-    writeScalar(f, "step", H5T_NATIVE_UINT64, s.step);
-    writeScalar(f, "forces_valid", H5T_NATIVE_INT, s.forces_valid ? 1 : 0);
-    const dem::DemRunProgress& r = s.progress;
-    writeString(f, "phase", r.phase);
-    writeScalar(f, "next_history", H5T_NATIVE_DOUBLE, r.next_history);
-    writeScalar(f, "next_output", H5T_NATIVE_DOUBLE, r.next_output);
-    writeScalar(f, "settle_rest_reached", H5T_NATIVE_INT, r.settle_rest_reached ? 1 : 0);
-    writeScalar(f, "settle_end_time", H5T_NATIVE_DOUBLE, r.settle_end_time);
-    writeScalar(f, "release_time", H5T_NATIVE_DOUBLE, r.release_time);
-    writeScalar(f, "initial_height", H5T_NATIVE_DOUBLE, r.initial_height);
-    writeScalar(f, "runout_rest_reached", H5T_NATIVE_INT, r.runout_rest_reached ? 1 : 0);
-    writeVec3s(f, "incline_start", {r.incline_start});
+namespace detail {
 
-    const hsize_t n = s.position.size();
-    writeScalar(f, "particle_count", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(n));
-    if (n > 0) {
-      writeDataset(f, "id", H5T_NATIVE_INT64, s.id.data(), n, 1);
-      writeDataset(f, "blockiness", H5T_NATIVE_DOUBLE, s.blockiness.data(), n, 1);
-      writeDataset(f, "mass", H5T_NATIVE_DOUBLE, s.mass.data(), n, 1);
-      for (const auto& [name, v] :
-           {std::pair{"semi_axes", &s.semi_axes}, {"inertia", &s.inertia}, {"position", &s.position},
-            {"initial_position", &s.initial_position}, {"velocity", &s.velocity}, {"force", &s.force},
-            {"torque", &s.torque}, {"angular_momentum", &s.angular_momentum},
-            {"angular_velocity", &s.angular_velocity}})
-        writeVec3s(f, name, *v);
-      std::vector<double> q(4 * n);
-      for (hsize_t i = 0; i < n; ++i)
-        for (int k = 0; k < 4; ++k) q[4 * i + k] = s.orientation[i][k];
-      writeDataset(f, "orientation", H5T_NATIVE_DOUBLE, q.data(), n, 4);
-    }
-    writeContacts(f, "pair_contacts", s.pair_contacts);
-    writeContacts(f, "wall_contacts", s.wall_contacts);
-    std::string names;
-    for (const auto& w : s.wall_names) names += w + "\n";
-    writeString(f, "wall_names", names);
-    const hsize_t w = s.wall_active.size();
-    writeScalar(f, "wall_count", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(w));
-    if (w > 0) writeDataset(f, "wall_active", H5T_NATIVE_UINT8, s.wall_active.data(), w, 1);
-  });
+void writeDemState(hid_t f, const dem::DemState& s) {
+  writeScalar(f, "time", H5T_NATIVE_DOUBLE, s.time);
+  writeScalar(f, "time_step", H5T_NATIVE_DOUBLE, s.time_step);
+  writeScalar(f, "rest_since", H5T_NATIVE_DOUBLE, s.rest_since);
+  writeScalar(f, "step", H5T_NATIVE_UINT64, s.step);
+  writeScalar(f, "forces_valid", H5T_NATIVE_INT, s.forces_valid ? 1 : 0);
+  const dem::DemRunProgress& r = s.progress;
+  writeString(f, "phase", r.phase);
+  writeScalar(f, "next_history", H5T_NATIVE_DOUBLE, r.next_history);
+  writeScalar(f, "next_output", H5T_NATIVE_DOUBLE, r.next_output);
+  writeScalar(f, "settle_rest_reached", H5T_NATIVE_INT, r.settle_rest_reached ? 1 : 0);
+  writeScalar(f, "settle_end_time", H5T_NATIVE_DOUBLE, r.settle_end_time);
+  writeScalar(f, "release_time", H5T_NATIVE_DOUBLE, r.release_time);
+  writeScalar(f, "initial_height", H5T_NATIVE_DOUBLE, r.initial_height);
+  writeScalar(f, "runout_rest_reached", H5T_NATIVE_INT, r.runout_rest_reached ? 1 : 0);
+  writeVec3s(f, "incline_start", {r.incline_start});
+
+  const hsize_t n = s.position.size();
+  writeScalar(f, "particle_count", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(n));
+  if (n > 0) {
+    writeDataset(f, "id", H5T_NATIVE_INT64, s.id.data(), n, 1);
+    writeDataset(f, "blockiness", H5T_NATIVE_DOUBLE, s.blockiness.data(), n, 1);
+    writeDataset(f, "mass", H5T_NATIVE_DOUBLE, s.mass.data(), n, 1);
+    for (const auto& [name, v] :
+         {std::pair{"semi_axes", &s.semi_axes}, {"inertia", &s.inertia}, {"position", &s.position},
+          {"initial_position", &s.initial_position}, {"velocity", &s.velocity}, {"force", &s.force},
+          {"torque", &s.torque}, {"angular_momentum", &s.angular_momentum},
+          {"angular_velocity", &s.angular_velocity}})
+      writeVec3s(f, name, *v);
+    std::vector<double> q(4 * n);
+    for (hsize_t i = 0; i < n; ++i)
+      for (int k = 0; k < 4; ++k) q[4 * i + k] = s.orientation[i][k];
+    writeDataset(f, "orientation", H5T_NATIVE_DOUBLE, q.data(), n, 4);
+  }
+  writeContacts(f, "pair_contacts", s.pair_contacts);
+  writeContacts(f, "wall_contacts", s.wall_contacts);
+  std::string names;
+  for (const auto& w : s.wall_names) names += w + "\n";
+  writeString(f, "wall_names", names);
+  const hsize_t w = s.wall_active.size();
+  writeScalar(f, "wall_count", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(w));
+  if (w > 0) writeDataset(f, "wall_active", H5T_NATIVE_UINT8, s.wall_active.data(), w, 1);
 }
 
-DemCheckpoint readDemCheckpoint(const std::filesystem::path& path) {
-  const OpenedCheckpoint opened = openCheckpoint(path);
-  if (opened.format != kDemCheckpointFormatName)
-    throw CheckpointError(path.string() + ": not a DEM checkpoint (format '" + opened.format + "')");
-  const hid_t f = opened.file.get();
-  DemCheckpoint c;
-  c.format_version = readScalar<int>(f, path, "format_version", H5T_NATIVE_INT);
-  if (c.format_version != kDemCheckpointFormatVersion)
-    throw CheckpointError(path.string() + ": DEM checkpoint format version " + std::to_string(c.format_version) +
-                          ", this landslide reads version " + std::to_string(kDemCheckpointFormatVersion));
-  c.software_version = readString(f, path, "software_version");
-  c.scene_yaml = readString(f, path, "scene");
-  dem::DemState& s = c.state;
+dem::DemState readDemState(hid_t f, const std::filesystem::path& path) {
+  dem::DemState s;
   s.time = readScalar<double>(f, path, "time", H5T_NATIVE_DOUBLE);
   s.time_step = readScalar<double>(f, path, "time_step", H5T_NATIVE_DOUBLE);
   s.rest_since = readScalar<double>(f, path, "rest_since", H5T_NATIVE_DOUBLE);
   s.step = readScalar<std::uint64_t>(f, path, "step", H5T_NATIVE_UINT64);
   s.forces_valid = readScalar<int>(f, path, "forces_valid", H5T_NATIVE_INT) != 0;
-  if (!(s.time_step > 0.0)) throw CheckpointError(path.string() + ": DEM checkpoint has no positive time step");
+  if (!(s.time_step > 0.0)) throw CheckpointError(path.string() + ": DEM state has no positive time step");
   dem::DemRunProgress& r = s.progress;
   r.phase = readString(f, path, "phase");
   r.next_history = readScalar<double>(f, path, "next_history", H5T_NATIVE_DOUBLE);
@@ -167,9 +152,37 @@ DemCheckpoint readDemCheckpoint(const std::filesystem::path& path) {
   }
   const auto w = readScalar<std::uint64_t>(f, path, "wall_count", H5T_NATIVE_UINT64);
   if (w != s.wall_names.size())
-    throw CheckpointError(path.string() + ": DEM checkpoint names " + std::to_string(s.wall_names.size()) +
+    throw CheckpointError(path.string() + ": DEM state names " + std::to_string(s.wall_names.size()) +
                           " walls but holds " + std::to_string(w));
   if (w > 0) readDataset(f, path, "wall_active", H5T_NATIVE_UINT8, s.wall_active, w, 1);
+  return s;
+}
+
+}  // namespace detail
+
+void writeDemCheckpoint(const std::filesystem::path& path, const DemCheckpoint& c) {
+  writeFileImage(path, [&](hid_t f) {
+    writeString(f, "format", kDemCheckpointFormatName);
+    writeScalar(f, "format_version", H5T_NATIVE_INT, c.format_version);
+    writeString(f, "software_version", c.software_version);
+    writeString(f, "scene", c.scene_yaml);
+    writeDemState(f, c.state);
+  });
+}
+
+DemCheckpoint readDemCheckpoint(const std::filesystem::path& path) {
+  const OpenedCheckpoint opened = openCheckpoint(path);
+  if (opened.format != kDemCheckpointFormatName)
+    throw CheckpointError(path.string() + ": not a DEM checkpoint (format '" + opened.format + "')");
+  const hid_t f = opened.file.get();
+  DemCheckpoint c;
+  c.format_version = readScalar<int>(f, path, "format_version", H5T_NATIVE_INT);
+  if (c.format_version != kDemCheckpointFormatVersion)
+    throw CheckpointError(path.string() + ": DEM checkpoint format version " + std::to_string(c.format_version) +
+                          ", this landslide reads version " + std::to_string(kDemCheckpointFormatVersion));
+  c.software_version = readString(f, path, "software_version");
+  c.scene_yaml = readString(f, path, "scene");
+  c.state = readDemState(f, path);
   return c;
 }
 

@@ -46,6 +46,21 @@ hsize_t datasetRows(hid_t file, const char* name) {
   return dims[0];
 }
 
+bool hasLink(hid_t loc, const char* name) { return H5Lexists(loc, name, H5P_DEFAULT) > 0; }
+
+Handle createGroup(hid_t loc, const char* name) {
+  Handle g(H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  if (!g.ok()) throw CheckpointError(std::string("cannot write group ") + name);
+  return g;
+}
+
+Handle openGroup(hid_t loc, const std::filesystem::path& path, const char* name) {
+  if (!hasLink(loc, name)) throw CheckpointError(path.string() + ": checkpoint has no group '" + name + "'");
+  Handle g(H5Gopen2(loc, name, H5P_DEFAULT), H5Gclose);
+  if (!g.ok()) throw CheckpointError(path.string() + ": checkpoint's '" + name + "' is not a group");
+  return g;
+}
+
 void writeString(hid_t loc, const char* name, const std::string& value) {
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type.get(), value.size() + 1);
@@ -68,6 +83,21 @@ std::string readString(hid_t loc, const std::filesystem::path& path, const char*
   if (H5Aread(attr.get(), mem.get(), buf.data()) < 0)
     throw CheckpointError(path.string() + ": cannot read attribute '" + name + "'");
   return std::string(buf.data());
+}
+
+void writeText(hid_t loc, const char* name, const std::string& value) {
+  std::vector<std::uint8_t> bytes(value.begin(), value.end());
+  bytes.push_back(0);  // never an empty dataset
+  writeDataset(loc, name, H5T_NATIVE_UINT8, bytes.data(), bytes.size(), 1);
+}
+
+std::string readText(hid_t loc, const std::filesystem::path& path, const char* name) {
+  const hsize_t n = datasetRows(loc, name);
+  if (n == 0) throw CheckpointError(path.string() + ": checkpoint has no text dataset '" + name + "'");
+  std::vector<std::uint8_t> bytes;
+  readDataset(loc, path, name, H5T_NATIVE_UINT8, bytes, n, 1);
+  if (bytes.back() != 0) throw CheckpointError(path.string() + ": text dataset '" + name + "' is not terminated");
+  return std::string(bytes.begin(), bytes.end() - 1);
 }
 
 void writeScalarRaw(hid_t loc, const char* name, hid_t type, const void* value) {

@@ -51,8 +51,16 @@ void readDataset(hid_t file, const std::filesystem::path& path, const char* name
 // Rows of a dataset; 0 when it is missing.
 hsize_t datasetRows(hid_t file, const char* name);
 
+// Groups: a checkpoint of several parts keeps each part under its own name.
+bool hasLink(hid_t loc, const char* name);
+Handle createGroup(hid_t loc, const char* name);
+Handle openGroup(hid_t loc, const std::filesystem::path& path, const char* name);  // throws when missing
+
 void writeString(hid_t loc, const char* name, const std::string& value);
 std::string readString(hid_t loc, const std::filesystem::path& path, const char* name);
+// Text of any length as a byte dataset (an attribute holds at most 64 KiB).
+void writeText(hid_t loc, const char* name, const std::string& value);
+std::string readText(hid_t loc, const std::filesystem::path& path, const char* name);
 void writeScalarRaw(hid_t loc, const char* name, hid_t type, const void* value);
 void readScalarRaw(hid_t loc, const std::filesystem::path& path, const char* name, hid_t type, void* value);
 template <class T>

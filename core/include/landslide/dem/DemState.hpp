@@ -46,4 +46,11 @@ struct DemState {
   DemRunProgress progress;
 };
 
+class DemParticles;
+// The particle fields of a state, and back. Mass, inertia and orientation are stored, not
+// recomputed, so that a restored particle is the one that was stored, bit for bit. particlesOf()
+// throws std::invalid_argument when the fields differ in length or a shape or mass is not valid.
+void storeParticles(const DemParticles& particles, DemState& state);
+DemParticles particlesOf(const DemState& state);
+
 }  // namespace landslide::dem

@@ -1,0 +1,15 @@
+#pragma once
+// A DEM state (grains, contact histories, clock, walls, driver progress) as datasets under one HDF5
+// location: the root of a DEM checkpoint, or a group of a landslide checkpoint (private to landslide_io).
+#include <hdf5.h>
+
+#include <filesystem>
+
+#include "landslide/dem/DemState.hpp"
+
+namespace landslide::io::detail {
+
+void writeDemState(hid_t loc, const dem::DemState& state);
+dem::DemState readDemState(hid_t loc, const std::filesystem::path& path);
+
+}  // namespace landslide::io::detail
