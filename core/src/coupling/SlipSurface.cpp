@@ -256,9 +256,22 @@ SlipSurface findSlipSurface(const ParticleCloud& cloud, const std::vector<double
   std::nth_element(weights.begin(), weights.begin() + weights.size() / 2, weights.end());
   const double typical = weights[weights.size() / 2];
   const double mean_offset = sum_wn / sum_w;
+  // The offset of a bin: the band's weighted mean over the bins within the window, each weighted by a
+  // triangle in arc length, so that the lattice's bin-to-bin jumps do not make a staircase.
+  const long window = std::lround(std::max(0.0, settings.mid_surface_window));
   std::vector<Point2> mid;
-  for (const auto& [b, acc] : bins)
-    if (acc.second >= 0.5 * typical) mid.push_back(curve.at((b + 0.5) * dx, acc.first / acc.second));
+  for (const auto& [b, acc] : bins) {
+    if (acc.second < 0.5 * typical) continue;
+    double swn = 0.0, sw = 0.0;
+    for (long j = b - window; j <= b + window; ++j) {
+      const auto it = bins.find(j);
+      if (it == bins.end()) continue;
+      const double k = double(window + 1 - std::labs(j - b));
+      swn += k * it->second.first;
+      sw += k * it->second.second;
+    }
+    mid.push_back(curve.at((b + 0.5) * dx, swn / sw));
+  }
   // Clip to the soil: the band's mid-surface must lie below the free surface.
   mid.erase(std::remove_if(mid.begin(), mid.end(), [&](const Point2& p) { return p.y > ground.at(p.x); }), mid.end());
   if (mid.size() < 2) return out;

@@ -4,8 +4,9 @@
 // smoothing radius; particles within `surface_exclusion` spacings of the free surface are left out
 // (they yield in tension, the thin band on top of Figure 3b). The band is where the smoothed field is
 // at least `band_fraction` of its peak; a circle (or, if flatter, a line) is fitted to it, weighted by
-// the field, and the band's mid-surface is the weighted mean offset from that curve along its length,
-// clipped to the soil and extended along the fitted curve to the free surface at both ends.
+// the field, and the band's mid-surface is the weighted mean offset from that curve along its length
+// (averaged over `mid_surface_window` spacings either side: the particles of one spacing's bin sit on
+// the lattice, and their mean offset jumps by a fraction of a spacing from bin to bin), clipped to the soil and extended along the fitted curve to the free surface at both ends.
 // vtkLandslideSlipSurface is a thin VTK wrapper of this; the SPH->DEM transition calls it directly.
 #include <cstddef>
 #include <limits>
@@ -19,6 +20,7 @@ struct SlipSurfaceSettings {
   double minimum_value = 0.01;   // no slip surface below this peak of the smoothed field (1/s)
   double band_fraction = 0.3;
   double surface_exclusion = 2.0;  // spacings below the free surface left out of the band
+  double mid_surface_window = 2.0; // spacings either side over which the band's mean offset is averaged
   double spacing = 0.0;            // m; 0: estimated from the volumes
   double smoothing_radius = 0.0;   // m; 0: 1.3 spacings
 };
