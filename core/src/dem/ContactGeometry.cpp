@@ -129,7 +129,7 @@ bool minimise(const WorldSupport& a, const WorldSupport& b, const Vec3& d, Vec3 
     const double h01 = 0.5 * (H(0, 1) + H(1, 0));
     const double h00 = H(0, 0) - e.f, h11 = H(1, 1) - e.f;
     // Eigenvalues of the symmetric 2x2 in closed form.
-    const double mean = 0.5 * (h00 + h11), radius = std::hypot(0.5 * (h00 - h11), h01);
+    const double mean = 0.5 * (h00 + h11), radius = std::sqrt(0.25 * (h00 - h11) * (h00 - h11) + h01 * h01);
     const double lmin = mean - radius, lmax = mean + radius;
     Eigen::Vector2d s;
     if (lmin > 1e-9 * scale) {
