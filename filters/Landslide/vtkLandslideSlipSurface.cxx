@@ -26,6 +26,7 @@ vtkLandslideSlipSurface::vtkLandslideSlipSurface()
   , MinimumValue(0.01)
   , BandFraction(0.3)
   , SurfaceExclusion(2.0)
+  , MidSurfaceWindow(2.0)
   , Spacing(0.0)
   , SmoothingRadius(0.0)
 {
@@ -39,6 +40,7 @@ void vtkLandslideSlipSurface::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "MinimumValue: " << this->MinimumValue << "\n"
      << indent << "BandFraction: " << this->BandFraction << "\n"
      << indent << "SurfaceExclusion: " << this->SurfaceExclusion << "\n"
+     << indent << "MidSurfaceWindow: " << this->MidSurfaceWindow << "\n"
      << indent << "Spacing: " << this->Spacing << "\n"
      << indent << "SmoothingRadius: " << this->SmoothingRadius << "\n";
 }
@@ -87,6 +89,7 @@ int vtkLandslideSlipSurface::RequestData(
   settings.minimum_value = this->MinimumValue;
   settings.band_fraction = this->BandFraction;
   settings.surface_exclusion = this->SurfaceExclusion;
+  settings.mid_surface_window = this->MidSurfaceWindow;
   settings.spacing = this->Spacing > 0.0 ? this->Spacing : EstimateSpacing(input, cloud);
   settings.smoothing_radius = this->SmoothingRadius > 0.0
     ? this->SmoothingRadius

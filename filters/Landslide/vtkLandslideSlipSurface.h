@@ -7,8 +7,9 @@
  * the smoothing length; particles within SurfaceExclusion spacings of the free surface are left out (they
  * yield in tension, the thin band on top of Figure 3b). The band is the isocontour
  * value >= BandFraction x peak; a circle (or, if flatter, a line) is fitted to it, weighted by the field, and
- * the band's mid-surface is the weighted mean offset from that curve along its length. The mid-surface is
- * clipped to the soil and extended along the fitted curve to the free surface at both ends.
+ * the band's mid-surface is the weighted mean offset from that curve along its length, averaged over
+ * MidSurfaceWindow spacings either side (the lattice makes the offset of one spacing's bin jump from bin to
+ * bin, a staircase grains would catch on). The mid-surface is clipped to the soil and extended along the fitted curve to the free surface at both ends.
  *
  * Output 0: the slip surface (a polyline in plane strain; a triangulated strip across a 3D slice).
  * Output 1: the mobilised mass, the particles between the slip surface and the free surface.
@@ -57,6 +58,12 @@ public:
   ///@}
 
   ///@{
+  /// Spacings either side over which the band's mean offset is averaged along the surface. Default 2.
+  vtkSetClampMacro(MidSurfaceWindow, double, 0.0, 100.0);
+  vtkGetMacro(MidSurfaceWindow, double);
+  ///@}
+
+  ///@{
   /// Particle spacing (m); 0 reads field data "spacing_m" or estimates it from the volumes. Default 0.
   vtkSetClampMacro(Spacing, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Spacing, double);
@@ -79,6 +86,7 @@ protected:
   double MinimumValue;
   double BandFraction;
   double SurfaceExclusion;
+  double MidSurfaceWindow;
   double Spacing;
   double SmoothingRadius;
 

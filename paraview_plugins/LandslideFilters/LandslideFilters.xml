@@ -64,6 +64,11 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Depth (particle spacings) below the free surface left out of the band (tension zone).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MidSurfaceWindow" command="SetMidSurfaceWindow" number_of_elements="1"
+                            default_values="2">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Spacings either side over which the band's mean offset is averaged along the surface (no lattice staircase).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Spacing" command="SetSpacing" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Particle spacing (m); 0 reads field data spacing_m.</Documentation>

@@ -7,6 +7,7 @@
 // the suite within its time; the paper-size run is the quick start's and the benchmark's.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -59,14 +60,17 @@ TEST(Landslide, CoarseGrainsFailRunOutConserveMassAndCompare) {
   {
     SCOPED_TRACE("DepositAgainstThePapersFigure6");
     const auto s = summaryOf(scratch / "run");
-    // Paper: the front at about 2 m/s just after the transition. (About half of the material on the
-    // failed slip plane is not reproduced yet: 0.75 here, with uncalibrated grains; not asserted.)
+    // Paper: the front at about 2 m/s just after the transition. (The fraction on the slip plane is
+    // asserted with the paper's grains, LandslidePaper below; grains twice as large need not hold it.)
     const double fraction = s["deposit"]["fraction_on_slip_plane"].get<double>();
     EXPECT_GT(fraction, 0.0);
     EXPECT_LT(fraction, 1.0);
+    // Energy: no grain can be faster than a frictionless fall from the crest to the floor (plus the
+    // speed the SPH handed over), however big the grains.
     const double v = s["runout"]["front_speed_max_m_s"].get<double>();
+    const double H = s["failure"]["slope_height_m"].get<double>();
     EXPECT_GE(v, 1.0);
-    EXPECT_LE(v, 5.0);
+    EXPECT_LE(v, std::sqrt(2.0 * 9.81 * H) + 1.0);
     EXPECT_TRUE(s["runout"]["at_rest"].get<bool>());
     EXPECT_GT(s["runout"]["distance_m"].get<double>(), 0.0);
   }
@@ -92,19 +96,37 @@ TEST(Landslide, CoarseGrainsFailRunOutConserveMassAndCompare) {
   fs::remove_all(scratch);
 }
 
-// The transition with the paper's grains (0.25-0.50 m), the run-out cut short: the SPH velocity field
-// interpolated at the grain centres carries the mobilised soil's momentum within 2%, before the
-// transition's uniform correction to the soil's mean velocity (momentum_ratio_interpolated).
-TEST(LandslideTransition, PaperSizeGrainsCarryTheSoilsMassAndMomentum) {
-  const fs::path dir = freshScratch("landslide_transition");
-  const CommandResult r = runLandslide(kScene + " --out " + (dir / "run").string() + " --set runout.max_time=0.01 --quiet", dir);
+// The default landslide exactly as the quick start runs it (the paper's grains, 0.25-0.50 m): the mass
+// and momentum across the transition (the SPH velocity field interpolated at the grain centres carries
+// the mobilised soil's momentum within 2%, before the uniform correction to the soil's mean velocity),
+// the paper's Figure 6 (front about 2 m/s after the transition, about half the material left on the
+// failed slip plane), and the deposit against the stored reference (data/reference/, made from this
+// scene; its tolerances and how they were chosen are in its reference.json).
+TEST(LandslidePaper, DefaultLandslideAgainstFigure6AndTheStoredReference) {
+  const fs::path dir = freshScratch("landslide_paper");
+  const CommandResult r = runLandslide(kScene + " --out " + (dir / "run").string() + " --quiet", dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto t = summaryOf(dir / "run")["transition"];
+  const auto s = summaryOf(dir / "run");
+  const auto t = s["transition"];
   EXPECT_GT(t["grains"].get<int>(), 1000);
   EXPECT_NEAR(t["dem_mass_kg"].get<double>() / t["sph_mobilised_mass_kg"].get<double>(), 1.0, 0.02);
   EXPECT_NEAR(t["momentum_ratio_interpolated"].get<double>(), 1.0, 0.02);
+  EXPECT_NEAR(t["momentum_ratio"].get<double>(), 1.0, 0.02);
   EXPECT_EQ(t["grains_outside_region"].get<int>(), 0);
   EXPECT_LT(t["max_overlap_ratio"].get<double>(), 0.25);
+  // Figure 6: "approximately half the material remaining on the failed slip plane", the front at
+  // "approximately 2 m/s".
+  const double fraction = s["deposit"]["fraction_on_slip_plane"].get<double>();
+  EXPECT_GE(fraction, 0.3);
+  EXPECT_LE(fraction, 0.7);
+  const double v = s["runout"]["front_speed_max_m_s"].get<double>();
+  EXPECT_GE(v, 1.0);
+  EXPECT_LE(v, 5.0);
+  EXPECT_TRUE(s["runout"]["at_rest"].get<bool>());
+  const CommandResult same = runLandslide("compare " + (dir / "run").string() + " " + std::string(LANDSLIDE_SOURCE_DIR) +
+                                              "/data/reference/zienkiewicz_landslide",
+                                          dir);
+  EXPECT_EQ(same.status, 0) << same.out << same.err;
   fs::remove_all(dir);
 }
 
