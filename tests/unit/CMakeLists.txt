@@ -3,6 +3,8 @@ add_executable(unit_tests
   CouplingTest.cpp
   DemContactGeometryTest.cpp
   DruckerPragerTest.cpp
+  FailureDetectorTest.cpp
+  JaumannRateTest.cpp
   KernelTest.cpp
   LimitEquilibriumTest.cpp
   SuperQuadricTest.cpp
