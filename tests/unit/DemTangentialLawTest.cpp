@@ -1,0 +1,76 @@
+// The tangential contact laws against their closed forms: Mindlin's stiffness k_t = 8 G* sqrt(R* delta)
+// acting on the tangential displacement (Mindlin 1949, as in LAMMPS granular and LIGGGHTS), sticking
+// contacts accumulating it step by step, and the Coulomb limit |F_t| = mu F_n with the spring slipping
+// back to it; the linear law's k_t = ratio k_n.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "landslide/dem/TangentialContactLaw.hpp"
+
+using namespace landslide;
+using namespace landslide::dem;
+
+namespace {
+
+PairProperties glassBeads() {
+  PairProperties p;
+  p.effective_radius = 0.01;        // m
+  p.effective_shear_modulus = 4e9;  // Pa
+  p.effective_mass = 1e-3;          // kg
+  p.friction = 0.5;
+  return p;
+}
+
+ContactParameters undamped() {
+  ContactParameters c;
+  c.restitution = 1.0;  // no dashpot: the force is the spring's alone
+  return c;
+}
+
+}  // namespace
+
+TEST(MindlinTangentialLaw, StiffnessIsEightGStarSqrtRStarDelta) {
+  const auto law = makeTangentialContactLaw("mindlin", undamped());
+  const PairProperties p = glassBeads();
+  const Vec3 n(0, 0, 1), vt(1e-3, 0, 0);
+  const double dt = 1e-6, fn = 1e6;  // a large normal force: no slip
+  for (const double overlap : {1e-5, 4e-5}) {
+    Vec3 spring = Vec3::Zero();
+    const Vec3 f = law->force(vt, n, fn, overlap, 0.0, p, dt, spring);
+    const double kt = 8.0 * 4e9 * std::sqrt(0.01 * overlap);  // 1.01e7 N/m at 10 um
+    EXPECT_NEAR(f.x(), -kt * 1e-9, 1e-12 * kt * 1e-9) << overlap;
+    EXPECT_NEAR(f.y(), 0.0, 1e-20);
+    EXPECT_NEAR(spring.x(), 1e-9, 1e-24);
+    // A sticking contact accumulates its displacement: a second step doubles the force.
+    const Vec3 f2 = law->force(vt, n, fn, overlap, 0.0, p, dt, spring);
+    EXPECT_NEAR(f2.x(), 2.0 * f.x(), 1e-12 * std::abs(f.x()));
+  }
+}
+
+TEST(MindlinTangentialLaw, SlipsAtTheCoulombLimitAndKeepsTheSpringThere) {
+  const auto law = makeTangentialContactLaw("mindlin", undamped());
+  const PairProperties p = glassBeads();
+  const Vec3 n(0, 0, 1), vt(0, 1.0, 0);
+  const double overlap = 1e-5, dt = 1e-6, fn = 1e-3;  // k_t * 1 um = 10 N, far above mu F_n = 5e-4 N
+  Vec3 spring = Vec3::Zero();
+  const Vec3 f = law->force(vt, n, fn, overlap, 0.0, p, dt, spring);
+  EXPECT_NEAR(f.norm(), 0.5 * fn, 1e-15);
+  EXPECT_LT(f.y(), 0.0);  // against the sliding
+  const double kt = 8.0 * 4e9 * std::sqrt(0.01 * overlap);
+  EXPECT_NEAR(spring.norm() * kt, 0.5 * fn, 1e-12);
+  // Reversing the motion: the spring unloads elastically from the limit (no jump to -mu F_n).
+  const Vec3 back = law->force(Vec3(0, -1e-6, 0), n, fn, overlap, 0.0, p, dt, spring);
+  EXPECT_NEAR(back.y(), -0.5 * fn + kt * 1e-12, 1e-12);
+}
+
+TEST(LinearTangentialLaw, StiffnessIsTheRatioOfTheNormalOne) {
+  ContactParameters c = undamped();
+  c.tangential_stiffness_ratio = 2.0 / 7.0;
+  const auto law = makeTangentialContactLaw("linear", c);
+  PairProperties p = glassBeads();
+  Vec3 spring = Vec3::Zero();
+  const double kn = 7e5;
+  const Vec3 f = law->force(Vec3(0, 0, 2e-3), Vec3(1, 0, 0), 1e6, 1e-5, kn, p, 1e-6, spring);
+  EXPECT_NEAR(f.z(), -2e5 * 2e-9, 1e-18);
+}
