@@ -71,7 +71,7 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
     sets.push_back("loading.mode=gravity");
     const Scene g = Scene::load(o.scene, sets);
     std::cerr << "landslide " << kind << ": stage 1 (damped gravity, large cohesion) ...\n";
-    RunOutcome r = runScene(g, dir / "gravity", {o.scene, std::nullopt, "", true, std::nullopt});
+    RunOutcome r = runScene(g, dir / "gravity", {o.scene, std::nullopt, "", true, std::nullopt, std::nullopt});
     if (!r.ok) {
       std::cerr << "error: stage 1: " << r.error << "\n";
       return kExitRunFailed;
@@ -83,8 +83,9 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
   }
 
   const MaterialParameters m = base->solverSettings().material;
-  auto sceneFor = [&](double x) {
+  auto sceneFor = [&](double x, std::optional<double> cfl) {
     std::vector<std::string> sets = o.sets;
+    if (cfl) sets.push_back("time.cfl=" + number(*cfl));
     sets.push_back("loading.mode=two_stage");
     sets.push_back("output.analyze_failure=false");  // trials need the decision only
     if (cohesion) {
@@ -99,23 +100,42 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
   };
   auto trial = [&](double x) {
     const std::string name = (cohesion ? "c_" : "F_") + number(x);
-    const fs::path run_dir = dir / "runs" / name;
-    const Scene s = sceneFor(x);
-    RunOutcome r = runScene(s, run_dir, {o.scene, gravity, gravity_file, true, std::nullopt});
+    const std::string what = cohesion ? "c = " + number(x) + " Pa" : "F = " + number(x);
+    fs::path run_dir = dir / "runs" / name;
+    double cfl = sceneFor(x, std::nullopt).number("time.cfl");
+    RunOutcome r = runScene(sceneFor(x, std::nullopt), run_dir, {o.scene, gravity, gravity_file, true, std::nullopt, std::nullopt});
     TrialRun t;
     t.parameter = x;
-    t.ok = r.ok;
-    t.dir = run_dir.string();
     t.wall_time_s = r.summary["wall_time_s"].get<double>();
+    if (!r.ok) {
+      // A numerical breakdown says nothing about the slope: once more at half the time step.
+      std::cerr << "  " << what << ": broke down numerically (" << r.error << "); again at time.cfl = "
+                << number(0.5 * cfl) << "\n";
+      t.retried = true;
+      cfl *= 0.5;
+      run_dir = dir / "runs" / (name + "_cfl_" + number(cfl));
+      r = runScene(sceneFor(x, cfl), run_dir, {o.scene, gravity, gravity_file, true, std::nullopt, std::nullopt});
+      t.wall_time_s += r.summary["wall_time_s"].get<double>();
+    }
+    t.ok = r.ok;
+    t.cfl = cfl;
+    t.dir = run_dir.string();
     const auto& f = r.summary["failure"];
-    t.failed = !r.ok || f["detected"].get<bool>();  // a blown-up run is not a stable slope
+    if (!r.ok) {
+      t.broke_down = true;
+      t.error = r.error;
+      t.decided_by = "numerical_failure";
+      std::cerr << "  " << what << ": broke down again; the search stops here, undecided (" << t.wall_time_s
+                << " s)\n";
+      return t;
+    }
+    t.failed = f["detected"].get<bool>();
     t.decision_time_s = f["time_s"].is_null() ? 0.0 : f["time_s"].get<double>();
     t.normalised_displacement = f["normalised_displacement"].get<double>();
-    t.decided_by = r.ok ? f["decided_by"].get<std::string>() : "numerical_failure";
-    std::cerr << "  " << (cohesion ? "c = " + number(x) + " Pa" : "F = " + number(x)) << ": "
-              << (t.failed ? "FAILED" : "stable") << " (normalised displacement " << t.normalised_displacement
-              << ", decided at t = " << t.decision_time_s << " s by " << t.decided_by << ", " << t.wall_time_s
-              << " s)\n";
+    t.decided_by = f["decided_by"].get<std::string>();
+    std::cerr << "  " << what << ": " << (t.failed ? "FAILED" : "stable") << " (normalised displacement "
+              << t.normalised_displacement << ", decided at t = " << t.decision_time_s << " s by " << t.decided_by
+              << ", " << t.wall_time_s << " s)\n";
     return t;
   };
   const BisectionResult b = bisect(low, high, tol, cohesion, trial);
@@ -145,6 +165,11 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
                             {"displacement_threshold", st.failure.displacement_threshold},
                             {"bracketed", b.bracketed()},
                             {"threads", omp_get_max_threads()}};
+  nlohmann::json breakdowns = nlohmann::json::array();
+  for (const TrialRun& t : b.runs)
+    if (t.retried) breakdowns.push_back({{"parameter", t.parameter}, {"recovered", !t.broke_down}, {"cfl", t.cfl}});
+  summary["breakdowns"] = breakdowns;
+  summary["broke_down_at"] = b.broke_down_at ? nlohmann::json(*b.broke_down_at) : nlohmann::json(nullptr);
   std::string answer;
   if (cohesion) {
     const double estimate = b.bracketed() ? 0.5 * (*b.stable_bound + *b.failed_bound) : NAN;
@@ -171,6 +196,10 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
                                  std::string(b.failed_bound ? "fails at --low" : "stands at --high") +
                                  "; widen --low/--high";
   }
+  if (b.broke_down_at)
+    answer = "no answer: the trial at " + std::string(cohesion ? "c = " : "F = ") + number(*b.broke_down_at) +
+             (cohesion ? " Pa" : "") + " broke down numerically, also at half the CFL, so it decided nothing (" +
+             "see summary.json runs[].error); fix the cause (time.cfl, the material) and search again";
   summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
   plotDisplacement(dir, summary["parameter_label"]);

@@ -10,21 +10,30 @@ namespace landslide::app {
 BisectionResult bisect(double low, double high, double tolerance, bool fails_below,
                        const std::function<TrialRun(double)>& trial) {
   BisectionResult r;
-  auto record = [&](double x) {
+  // The trial's verdict: failed, stable, or nothing (it broke down).
+  auto record = [&](double x) -> std::optional<bool> {
     TrialRun t = trial(x);
     r.runs.push_back(t);
+    if (t.broke_down) {
+      r.broke_down_at = x;
+      return std::nullopt;
+    }
     if (t.failed) r.failed_bound = x;
     else r.stable_bound = x;
     return t.failed;
   };
   // The end expected to fail, then the end expected to stand; without a bracket there is nothing to bisect.
   const double fail_end = fails_below ? low : high, stable_end = fails_below ? high : low;
-  if (!record(fail_end)) return r;
-  if (record(stable_end)) return r;
+  const auto at_fail_end = record(fail_end);
+  if (!at_fail_end || !*at_fail_end) return r;
+  const auto at_stable_end = record(stable_end);
+  if (!at_stable_end || *at_stable_end) return r;
   double f = fail_end, s = stable_end;
   while (std::abs(s - f) > tolerance) {
     const double mid = 0.5 * (f + s);
-    (record(mid) ? f : s) = mid;
+    const auto failed = record(mid);
+    if (!failed) return r;  // a breakdown decides nothing: the bracket so far is kept, not narrowed
+    (*failed ? f : s) = mid;
   }
   r.failed_bound = f;
   r.stable_bound = s;
@@ -35,6 +44,10 @@ nlohmann::json toJson(const TrialRun& r) {
   return {{"parameter", r.parameter},
           {"failed", r.failed},
           {"ok", r.ok},
+          {"retried", r.retried},
+          {"broke_down", r.broke_down},
+          {"cfl", r.cfl},
+          {"error", r.error},
           {"decision_time_s", r.decision_time_s},
           {"normalised_displacement", r.normalised_displacement},
           {"decided_by", r.decided_by},
@@ -57,6 +70,8 @@ summary = json.load(open(os.path.join(root, "summary.json")))
 label = summary.get("parameter_label", "parameter")
 fig, ax = plt.subplots(figsize=(7, 4.5))
 for run in sorted(summary["runs"], key=lambda r: r["parameter"]):
+    if run.get("broke_down"):
+        continue  # decided nothing: neither stable nor failed
     rows = list(csv.DictReader(open(os.path.join(run["dir"], "history.csv"))))
     t = [float(r["time_s"]) for r in rows if r["stage"] == "failure"]
     d = [100.0 * float(r["normalised_displacement"]) for r in rows if r["stage"] == "failure"]

@@ -30,10 +30,13 @@ TEST(CriticalCohesion, ReferenceSlopeAtQuarterMetreSpacingWithinPaperBracket) {
   EXPECT_LE(estimate, 4000.0);
   EXPECT_LE(s["critical_cohesion"]["stable_min"].get<double>() - s["critical_cohesion"]["failed_max"].get<double>(),
             250.0);
-  // Every trial restarted from the one gravity checkpoint, and the figure was drawn.
+  // Every trial restarted from the one gravity checkpoint and was decided by the critical-point rule
+  // (none by a breakdown, none by time.end), and the figure was drawn.
+  EXPECT_TRUE(s["breakdowns"].empty()) << s["breakdowns"].dump();
   for (const auto& run : s["runs"]) {
     const auto rs = nlohmann::json::parse(readAll(fs::path(run["dir"].get<std::string>()) / "summary.json"));
     EXPECT_EQ(rs["restarted_from"]["file"], s["gravity_checkpoint"]);
+    EXPECT_EQ(run["decided_by"], "critical_point") << run.dump();
   }
   EXPECT_TRUE(fs::exists(dir / "search" / "displacement.png"));
   fs::remove_all(dir);
@@ -41,10 +44,13 @@ TEST(CriticalCohesion, ReferenceSlopeAtQuarterMetreSpacingWithinPaperBracket) {
 
 TEST(FactorOfSafety, StrengthReductionAgreesWithBishopAt10kPa) {
   // c = 10 kPa: Bishop's F is 1.38 for this slope. The SPH strength-reduction factor must bracket a
-  // value within 10% of it.
+  // value within 10% of it, every trial decided by the critical-point rule. (The search range ends at
+  // 1.6: at F = 2 the weakened slope slides away with no critical point, and the SPH breaks down, a
+  // density collapse at the toe at t = 4.1 s, before deciding; that breakdown used to count as a
+  // failure and set the upper end of the bracket. Large-deformation SPH is issue 15.)
   const fs::path dir = freshScratch("fos");
   const auto r = runLandslide("factor-of-safety " + kScene + " --out " + (dir / "fos").string() +
-                                  " --set material.cohesion=10000 --low 1.0 --high 2.0 --tolerance 0.05",
+                                  " --set material.cohesion=10000 --low 1.0 --high 1.6 --tolerance 0.05",
                               dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto s = nlohmann::json::parse(readAll(dir / "fos" / "summary.json"));
@@ -53,6 +59,41 @@ TEST(FactorOfSafety, StrengthReductionAgreesWithBishopAt10kPa) {
   std::printf("factor of safety at c = 10 kPa: SPH %.3f, Bishop %.3f\n", F, bishop);
   EXPECT_NEAR(bishop, 1.38, 0.02);
   EXPECT_NEAR(F / bishop, 1.0, 0.10);
+  EXPECT_TRUE(s["breakdowns"].empty()) << s["breakdowns"].dump();
+  for (const auto& run : s["runs"]) EXPECT_EQ(run["decided_by"], "critical_point") << run.dump();
+  fs::remove_all(dir);
+}
+
+// A trial that breaks down numerically is no failed slope: it is run again at half the CFL, and when
+// that breaks down too the search stops undecided and says so (it used to count the breakdown as a
+// failure, so a breakdown could set the bracket). A soil of E = 0.1 MPa under the stress of the stiff
+// soil's gravity stage breaks down at any time step.
+TEST(CriticalCohesion, ABreakdownDecidesNothingAndIsReported) {
+  const fs::path dir = freshScratch("ccbreak");
+  ASSERT_EQ(runLandslide("run " + kScene + " --quiet --out " + (dir / "g").string() +
+                             " --set loading.mode=gravity --set sph.spacing=1.0",
+                         dir).status,
+            0);
+  const auto r = runLandslide("critical-cohesion " + kScene + " --restart " + (dir / "g" / "checkpoint_gravity.h5").string() +
+                                  " --out " + (dir / "s").string() +
+                                  " --set sph.spacing=1.0 --set material.youngs_modulus=1e5 --low 1000 --high 30000",
+                              dir);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.out.find("broke down numerically"), std::string::npos) << r.out;
+  const auto s = nlohmann::json::parse(readAll(dir / "s" / "summary.json"));
+  EXPECT_FALSE(s["bracketed"].get<bool>());
+  EXPECT_TRUE(s["critical_cohesion"]["estimate"].is_null());
+  EXPECT_TRUE(s["critical_cohesion"]["failed_max"].is_null());  // the breakdown set no bound
+  EXPECT_NEAR(s["broke_down_at"].get<double>(), 1000.0, 1e-9);
+  ASSERT_EQ(s["runs"].size(), 1u);
+  const auto& run = s["runs"][0];
+  EXPECT_TRUE(run["retried"].get<bool>());
+  EXPECT_TRUE(run["broke_down"].get<bool>());
+  EXPECT_FALSE(run["failed"].get<bool>());
+  EXPECT_NEAR(run["cfl"].get<double>(), 0.1, 1e-12);  // half the scene's 0.2
+  EXPECT_NE(run["error"].get<std::string>().find("P-wave"), std::string::npos);
+  ASSERT_EQ(s["breakdowns"].size(), 1u);
+  EXPECT_FALSE(s["breakdowns"][0]["recovered"].get<bool>());
   fs::remove_all(dir);
 }
 
