@@ -25,10 +25,19 @@ TEST(NumericalFailure, StopsWithWhatWhereWhenAndKeepsTheLastGoodState) {
   for (const auto& x : c.state.position) ASSERT_TRUE(x.allFinite());
   for (const auto& s : c.state.stress) ASSERT_TRUE(s.allFinite());
   EXPECT_LT(c.state.time, summary["simulated_time_s"].get<double>() + 1e-12);
-  // The last good state continues: a restart (with a stiffer soil) runs on from it.
+  // The last good state continues: restarted with the same soft soil it breaks down again (exit 1);
+  // with the cause changed (the reference soil's E = 200 MPa) it runs on from that state (exit 0).
   const auto again = runLandslide("run --restart " + (dir / "run" / "checkpoint.h5").string() + " --quiet --out " +
                                       (dir / "again").string() + " --set time.end=0.5",
                                   dir);
   EXPECT_EQ(again.status, 1) << "the same soft soil breaks down again";
+  const auto stiffer = runLandslide("run --restart " + (dir / "run" / "checkpoint.h5").string() + " --quiet --out " +
+                                        (dir / "stiffer").string() + " --set time.end=1.5 --set material.youngs_modulus=2e8",
+                                    dir);
+  ASSERT_EQ(stiffer.status, 0) << stiffer.err;
+  const auto s2 = nlohmann::json::parse(readAll(dir / "stiffer" / "summary.json"));
+  EXPECT_EQ(s2["status"], "completed");
+  EXPECT_NEAR(s2["restarted_from"]["time_s"].get<double>(), c.state.time, 1e-12);  // from the last good state
+  EXPECT_GT(s2["simulated_time_s"].get<double>(), 1.5 - 1e-3);
   fs::remove_all(dir);
 }
