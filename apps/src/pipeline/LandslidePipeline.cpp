@@ -66,9 +66,7 @@ RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup&
   std::string resume_at;
   if (setup.pipeline_restart) {
     resume_at = setup.pipeline_restart->phase;
-    bool known = false;
-    for (const auto& phase : phases_to_run) known = known || (phase->name() == resume_at && resume_at == "dem.runout");
-    if (!known)
+    if (resume_at != "dem.runout")  // the only phase that writes a pipeline checkpoint
       throw std::invalid_argument("the checkpoint resumes in phase '" + resume_at +
                                   "'; a landslide resumes from a checkpoint only in phase 'dem.runout'");
     if (!setup.restart) throw std::invalid_argument("the landslide checkpoint holds no SPH state");
