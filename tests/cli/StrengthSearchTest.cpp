@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CommandRunner.hpp"
+#include "landslide/LimitEquilibrium.hpp"
 
 using namespace landslide::testing;
 namespace fs = std::filesystem;
@@ -13,8 +14,17 @@ namespace {
 
 const std::string kScene = std::string(LANDSLIDE_SOURCE_DIR) + "/data/scenes/zienkiewicz_slope.yaml";
 
+// Bishop's critical cohesion of the reference slope, from the limit-equilibrium code (not from the search's
+// summary): 10 m, 2:1, phi 20 deg, rho 2038 kg/m^3, g 9.81.
+double bishopCriticalCohesionOfTheReferenceSlope() {
+  landslide::SlopeGeometry g;
+  g.surface = {{0, 10}, {15, 10}, {35, 0}, {50, 0}};
+  g.base = 0.0;
+  return landslide::criticalCohesionLem(g, landslide::SoilStrength{2038.0 * 9.81, 0.0, 20.0}, 1.0);
+}
+
 TEST(CriticalCohesion, ReferenceSlopeAtQuarterMetreSpacingWithinPaperBracket) {
-  // Paper: between 3 and 4 kPa; Zienkiewicz et al.: about 3 kPa; Bishop's simplified method: 3.02 kPa.
+  // Paper: between 3 and 4 kPa; Zienkiewicz et al.: about 3 kPa; Bishop's simplified method here: 3.03 kPa.
   const fs::path dir = freshScratch("cc025");
   const auto r = runLandslide("critical-cohesion " + kScene + " --out " + (dir / "search").string() +
                                   " --set sph.spacing=0.25 --low 2000 --high 5000 --tolerance 250",
@@ -26,8 +36,12 @@ TEST(CriticalCohesion, ReferenceSlopeAtQuarterMetreSpacingWithinPaperBracket) {
               estimate, s["critical_cohesion"]["stable_min"].get<double>(),
               s["critical_cohesion"]["failed_max"].get<double>(), s["bishop_critical_cohesion"].get<double>(),
               s["wall_time_s"].get<double>());
-  EXPECT_GE(estimate, 2500.0);
-  EXPECT_LE(estimate, 4000.0);
+  // The bracket itself inside the paper's 3-4 kPa, and within 10% of Bishop on the same geometry.
+  EXPECT_GE(s["critical_cohesion"]["failed_max"].get<double>(), 3000.0);
+  EXPECT_LE(s["critical_cohesion"]["stable_min"].get<double>(), 4000.0);
+  const double bishop = bishopCriticalCohesionOfTheReferenceSlope();
+  EXPECT_NEAR(estimate / bishop, 1.0, 0.10);
+  EXPECT_NEAR(s["bishop_critical_cohesion"].get<double>(), bishop, 1.0);  // the summary reports the same
   EXPECT_LE(s["critical_cohesion"]["stable_min"].get<double>() - s["critical_cohesion"]["failed_max"].get<double>(),
             250.0);
   // Every trial restarted from the one gravity checkpoint and was decided by the critical-point rule

@@ -6,6 +6,7 @@ add_executable(validation_tests
   GeostaticTest.cpp
   NumericalStabilityTest.cpp
   SlopeStabilityTest.cpp
+  StateGuardTest.cpp
   TensileInstabilityTest.cpp
   SliceCriticalCohesionTest.cpp
 )

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "SolverFixtures.hpp"
 
@@ -71,26 +72,70 @@ TEST(NumericalStability, CflSweepIsStableOrDetected) {
   EXPECT_GE(largest_stable, 0.2);  // the default
 }
 
-TEST(NumericalStability, ExtremeMaterialsDoNotCrash) {
+// Materials at the edges of what a user may give, each through both loading stages at its physical
+// strength (stage 1 at a large cohesion with damping, then the cohesion drop). Harmless ones must run
+// to a decision without the guard stopping them and be decided as limit equilibrium says; hopeless ones
+// (no strength against a 26.6 deg face) must never come out stable: they fail, or the guard stops them
+// with its message; the very soft one may do either, but never crash or run on with NaN.
+TEST(NumericalStability, ExtremeMaterialsAreDecidedOrStoppedNeverCrash) {
+  enum class Expect { Stable, NotStable, Either };
   struct Case {
     const char* name;
     double E, c, phi;
+    Expect expect;
   };
-  for (const Case& k : {Case{"soft", 1e6, 3e3, 20}, Case{"stiff", 10e9, 3e3, 20}, Case{"no cohesion", 200e6, 0, 20},
-                        Case{"huge cohesion", 200e6, 1e9, 20}, Case{"phi near 0", 200e6, 3e3, 0.5},
-                        Case{"phi near 45", 200e6, 3e3, 44.5}}) {
+  for (const Case& k : {Case{"soft", 1e6, 3e3, 20, Expect::Either},
+                        Case{"stiff", 10e9, 10e3, 20, Expect::Stable},           // Bishop F 1.38 at 10 kPa
+                        Case{"no cohesion", 200e6, 0, 20, Expect::NotStable},    // tan 20 / tan 26.6 = 0.73
+                        Case{"huge cohesion", 200e6, 1e9, 20, Expect::Stable},
+                        Case{"phi near 0", 200e6, 3e3, 0.5, Expect::NotStable},  // gamma H / c = 68, Taylor's N_s 5.5
+                        Case{"phi near 45", 200e6, 3e3, 44.5, Expect::Stable}}) {
     SolverSettings s = referenceSlope();
     s.material.youngs_modulus = k.E;
     s.material.cohesion = k.c;
     s.material.friction_angle = k.phi;
     s.material.dilatancy_angle = k.phi;
     s.loading.gravity_cohesion = std::max(1e6, k.c);
-    s.loading.gravity_max_time = 0.3;
-    s.stop_on_decision = false;
-    const Outcome o = runFor(s, 0.6);
-    std::printf("%-14s %s, peak speed %.3g m/s %s\n", k.name, o.detected ? "DETECTED" : "completed", o.peak_speed,
-                o.message.c_str());
-    if (!o.detected) EXPECT_TRUE(std::isfinite(o.peak_speed)) << k.name;
+    s.loading.gravity_max_time = 1.0;
+    s.time.end = 2.5;
+    SphSolver solver(s);
+    NullObserver obs;
+    bool detected = false;
+    std::string message;
+    try {
+      solver.run(obs);
+    } catch (const NumericalFailure& e) {
+      detected = true;
+      message = e.what();
+    }
+    const FailureDecision& d = solver.failureDetector().decision();
+    double peak = 0.0;
+    bool finite = true;
+    for (std::size_t a = 0; a < solver.particles().soilCount(); ++a) {
+      finite = finite && solver.particles().velocity[a].allFinite() && solver.particles().stress[a].allFinite();
+      peak = std::max(peak, solver.particles().velocity[a].norm());
+    }
+    std::printf("%-14s %s, %s (%s at t = %.2f s), speed at the end %.3g m/s %s\n", k.name,
+                detected ? "STOPPED by the guard" : "completed", d.decided ? (d.failed ? "failed" : "stable") : "undecided",
+                d.reason.c_str(), d.time, peak, message.c_str());
+    if (detected) {
+      EXPECT_NE(message.find("at particle"), std::string::npos) << k.name << ": " << message;
+      for (const auto& x : solver.lastGoodState().position) ASSERT_TRUE(x.allFinite()) << k.name;
+    } else {
+      EXPECT_TRUE(finite) << k.name << " ran on with NaN";
+      EXPECT_TRUE(d.decided) << k.name;
+    }
+    switch (k.expect) {
+      case Expect::Stable:
+        EXPECT_FALSE(detected) << k.name << " is harmless and was stopped: " << message;
+        EXPECT_TRUE(d.decided && !d.failed) << k.name << " should stand";
+        break;
+      case Expect::NotStable:
+        EXPECT_TRUE(detected || (d.decided && d.failed)) << k.name << " cannot stand";
+        break;
+      case Expect::Either:
+        break;
+    }
   }
 }
 
@@ -116,12 +161,13 @@ TEST(NumericalStability, LongQuietRunDoesNotDrift) {
   track.ke = &ke_max;
   solver.run(track);
   const HistoryRecord end = solver.measure();
-  // Elastic energy of the slope, rho g^2 H^3 / M per metre, sets the scale of "quiet".
-  const double scale = 2038 * 9.81 * 9.81 * 1000 / 2.4e8 * 250;
+  // The elastic energy stored in the slope, about (rho g H)^2 / M times its area (250 m^2 per metre),
+  // sets the scale of "quiet": a run that drifts turns it into motion. Quiet is a millionth of it.
+  const double scale = std::pow(2038 * 9.81 * 10.0, 2) / 2.4e8 * 250;
   std::printf("quiet run: displacement since the drop %.3g m, kinetic energy %.3g J at start, %.3g J max, %.3g J "
               "end (scale %.3g J)\n", end.stage_displacement, ke0, ke_max, end.kinetic_energy, scale);
   EXPECT_LT(end.stage_displacement, 1e-3);  // 0.01% of the slope height
-  EXPECT_LT(ke_max, 0.01 * scale);
+  EXPECT_LT(ke_max, 1e-6 * scale);
   EXPECT_LE(end.kinetic_energy, ke_max);
 }
 
