@@ -2,7 +2,10 @@
 // VTU with orientation and shape arrays), the repose heap (angle against friction), packing, an incline
 // on an STL mesh, bad DEM input, and the DEM guard stopping a run while keeping the last good state.
 #include <gtest/gtest.h>
+#include <vtkCell.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIdList.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -12,8 +15,11 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <set>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -273,4 +279,88 @@ TEST(DemScene, ReposeAngleRisesWithFrictionAndTheHeapIsRandomlyPacked) {
     EXPECT_GT(s["solid_fraction"].get<double>(), 0.5);
     EXPECT_LT(s["solid_fraction"].get<double>(), 0.645);
   }
+}
+
+namespace {
+std::size_t countDataSets(const fs::path& pvd) {
+  const std::string text = readAll(pvd);
+  std::size_t n = 0;
+  for (std::size_t at = text.find("<DataSet"); at != std::string::npos; at = text.find("<DataSet", at + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+// The paper's grain shapes through the command line: a super-quadric column collapse (aspect ratios
+// 0.8 and 0.7, blockiness 4) with `output.dem_shapes`, whose tessellated surfaces must lie on the
+// shapes and poses that dem.vtu gives for the same grains: |x/a|^n + |y/b|^n + |z/c|^n = 1 in the
+// grain's frame.
+TEST(DemScene, SuperQuadricColumnWritesSurfacesOnTheGrainsShapesAndPoses) {
+  const fs::path dir = freshScratch("dem_sq");
+  const fs::path out = dir / "run";
+  const auto r = runLandslide("run " + kScenes + "dem_column_collapse.yaml --out " + out.string() +
+                                  " --set column.height=0.05 --set output.interval=0.5 --set particles.shape=superquadric"
+                                  " --set particles.aspect_ratio_b=0.8 --set particles.aspect_ratio_c=0.7"
+                                  " --set particles.blockiness=4 --set output.dem_shapes=true",
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(readAll(out / "summary.json"));
+  EXPECT_TRUE(s["release"]["rest_reached"].get<bool>());
+  EXPECT_GT(s["runout"]["normalised"].get<double>(), 0.0);
+  ASSERT_TRUE(fs::exists(out / "dem_shapes.pvd"));
+  EXPECT_EQ(countDataSets(out / "dem_shapes.pvd"), countDataSets(out / "dem.pvd"));
+  EXPECT_GT(countDataSets(out / "dem.pvd"), 2u);
+
+  vtkNew<vtkXMLUnstructuredGridReader> grains;
+  grains->SetFileName(lastVtu(out / "dem").c_str());
+  grains->Update();
+  vtkNew<vtkXMLUnstructuredGridReader> shapes;
+  shapes->SetFileName(lastVtu(out / "dem_shapes").c_str());
+  shapes->Update();
+  vtkUnstructuredGrid* g = grains->GetOutput();
+  vtkUnstructuredGrid* sh = shapes->GetOutput();
+  const vtkIdType n = g->GetNumberOfPoints();
+  ASSERT_GT(n, 50);
+  EXPECT_EQ(n, s["particles"]["count"].get<long>());
+  auto* axes = g->GetPointData()->GetArray("semi_axes");
+  auto* block = g->GetPointData()->GetArray("blockiness");
+  auto* quat = g->GetPointData()->GetArray("orientation");
+  auto* ids = g->GetPointData()->GetArray("id");
+  std::map<long, vtkIdType> row;
+  for (vtkIdType i = 0; i < n; ++i) {
+    row[static_cast<long>(ids->GetTuple1(i))] = i;
+    const double* a = axes->GetTuple3(i);
+    EXPECT_NEAR(a[1] / a[0], 0.8, 1e-9);
+    EXPECT_NEAR(a[2] / a[0], 0.7, 1e-9);
+    EXPECT_NEAR(block->GetTuple1(i), 4.0, 1e-12);
+  }
+  auto* cell_ids = sh->GetCellData()->GetArray("id");
+  ASSERT_NE(cell_ids, nullptr);
+  EXPECT_EQ(sh->GetNumberOfCells() % n, 0);  // the same tessellation for every grain
+  double worst = 0.0;
+  std::set<long> seen;
+  for (vtkIdType c = 0; c < sh->GetNumberOfCells(); ++c) {
+    const long id = static_cast<long>(cell_ids->GetTuple1(c));
+    ASSERT_TRUE(row.count(id)) << "surface of an unknown grain " << id;
+    seen.insert(id);
+    const vtkIdType i = row[id];
+    double q[4], a[3], centre[3];
+    quat->GetTuple(i, q);
+    axes->GetTuple(i, a);
+    g->GetPoint(i, centre);
+    const Eigen::Quaterniond Q(q[0], q[1], q[2], q[3]);
+    vtkIdList* pts = sh->GetCell(c)->GetPointIds();
+    for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k) {
+      double x[3];
+      sh->GetPoint(pts->GetId(k), x);
+      const Eigen::Vector3d body = Q.conjugate() * (Eigen::Vector3d(x[0], x[1], x[2]) - Eigen::Vector3d(centre));
+      double F = 0.0;
+      for (int d = 0; d < 3; ++d) F += std::pow(std::abs(body[d] / a[d]), 4.0);
+      worst = std::max(worst, std::abs(F - 1.0));
+    }
+  }
+  std::printf("%lld super-quadric grains, %lld surface cells; worst |F - 1| on the written surfaces %.2g\n",
+              static_cast<long long>(n), static_cast<long long>(sh->GetNumberOfCells()), worst);
+  EXPECT_EQ(static_cast<vtkIdType>(seen.size()), n);  // every grain has its surface
+  EXPECT_LT(worst, 1e-6);
+  fs::remove_all(dir);
 }

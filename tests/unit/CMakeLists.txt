@@ -2,6 +2,7 @@ add_executable(unit_tests
   ContactCalibrationTest.cpp
   CouplingTest.cpp
   DemContactGeometryTest.cpp
+  DemRollingResistanceLawTest.cpp
   DemTangentialLawTest.cpp
   DruckerPragerTest.cpp
   FailureDetectorTest.cpp

@@ -242,3 +242,94 @@ TEST(DemContactLaw, FrictionlessElasticAssemblyConservesEnergyOverOneHundredThou
   EXPECT_LT(worst, 0.01);
   EXPECT_GT(contacts, 10000u);  // the assembly really collides
 }
+
+namespace {
+// Two equal super-quadrics head on along x (wall = false), or one onto a floor along y, aligned with
+// the axes so the contact normal runs through both centres; returns the normal restitution.
+double superQuadricRestitution(DemSettings s, const SuperQuadric& shape, double v, bool wall) {
+  s.reference_speed = v;
+  DemParticles p;
+  const double gap = 0.02 * kRadius;
+  if (wall) {
+    p.add(shape, kDensity, Vec3(0, shape.semiAxes().y() + gap, 0));
+    p.velocity[0] = Vec3(0, -v, 0);
+  } else {
+    p.add(shape, kDensity, Vec3(-shape.semiAxes().x() - gap, 0, 0));
+    p.add(shape, kDensity, Vec3(shape.semiAxes().x() + gap, 0, 0));
+    p.velocity[0] = Vec3(0.5 * v, 0, 0);
+    p.velocity[1] = Vec3(-0.5 * v, 0, 0);
+  }
+  DemSolver solver(s, std::move(p));
+  if (wall) solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
+  bool touched = false;
+  for (int k = 0; k < 400000; ++k) {
+    solver.step();
+    const auto& d = solver.diagnostics();
+    const bool touching = d.pair_contacts + d.wall_contacts > 0;
+    if (touching) touched = true;
+    if (touched && !touching) break;
+  }
+  EXPECT_TRUE(touched);
+  const auto& q = solver.particles();
+  return wall ? q.velocity[0].y() / v : (q.velocity[1] - q.velocity[0]).x() / v;
+}
+}  // namespace
+
+TEST(DemContactLaw, SuperQuadricRestitutionRecoveredWithinTwoPercentHeadOnAndOnAWall) {
+  // The paper's grains are not spheres: an ellipsoid and a blocky super-quadric (n = 4) must give back
+  // the restitution the damping was calibrated for, as spheres do.
+  for (const SuperQuadric& shape :
+       {SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 2.0), SuperQuadric(Vec3(0.005, 0.004, 0.0035), 4.0)})
+    for (const std::string law : {"linear", "hertz"})
+      for (double e : {0.9, 0.5, 0.2})
+        for (bool wall : {false, true}) {
+          const double sim = superQuadricRestitution(baseSettings(law, e), shape, 1.0, wall);
+          EXPECT_NEAR(sim / e, 1.0, 0.02) << law << " e = " << e << " n = " << shape.blockiness()
+                                          << (wall ? " on a wall" : " pair");
+        }
+}
+
+TEST(DemContactLaw, FrictionlessElasticSuperQuadricAssemblyConservesEnergy) {
+  // Blocky grains (n = 4, aspect 1 : 0.8 : 0.7) at random orientations and velocities in a closed box:
+  // no friction, no damping, so kinetic (translational and rotational) plus elastic energy is constant.
+  DemSettings s = baseSettings("hertz", 1.0);
+  s.time_step_fraction = 0.05;
+  s.reference_speed = 1.0;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-1, 1);
+  DemParticles p;
+  const double L = 0.045;  // 27 grains of 10 mm major axis on a 15 mm lattice
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const Quat q = Quat(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized());
+        const std::size_t id = p.add(SuperQuadric(Vec3(0.005, 0.004, 0.0035), 4.0), kDensity,
+                                     Vec3(0.0075 + 0.015 * i, 0.0075 + 0.015 * j, 0.0075 + 0.015 * k), q);
+        p.velocity[id] = 0.5 * Vec3(u(rng), u(rng), u(rng));
+        p.angular_momentum[id] = p.inverseInertiaWorld(id).inverse() * (50.0 * Vec3(u(rng), u(rng), u(rng)));
+        p.angular_velocity[id] = p.angularVelocityFromMomentum(id);
+      }
+  DemSolver solver(s, std::move(p));
+  solver.addPlane({"x0", Vec3::Zero(), Vec3::UnitX(), true});
+  solver.addPlane({"x1", Vec3(L, 0, 0), -Vec3::UnitX(), true});
+  solver.addPlane({"y0", Vec3::Zero(), Vec3::UnitY(), true});
+  solver.addPlane({"y1", Vec3(0, L, 0), -Vec3::UnitY(), true});
+  solver.addPlane({"z0", Vec3::Zero(), Vec3::UnitZ(), true});
+  solver.addPlane({"z1", Vec3(0, 0, L), -Vec3::UnitZ(), true});
+  solver.step();
+  const double e0 = solver.kineticEnergy() + solver.diagnostics().elastic_energy;
+  double worst = 0.0;
+  std::size_t contacts = 0;
+  for (int k = 1; k < 100000; ++k) {
+    solver.step();
+    contacts += solver.diagnostics().pair_contacts + solver.diagnostics().wall_contacts;
+    if (k % 100 == 0) {
+      const double e = solver.kineticEnergy() + solver.diagnostics().elastic_energy;
+      worst = std::max(worst, std::abs(e / e0 - 1.0));
+    }
+  }
+  std::printf("super-quadric energy drift over 1e5 steps: %.3g (contact-steps %zu, %.3g s)\n", worst, contacts,
+              solver.time());
+  EXPECT_LT(worst, 0.01);
+  EXPECT_GT(contacts, 10000u);  // the assembly really collides
+}
