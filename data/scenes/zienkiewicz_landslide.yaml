@@ -65,3 +65,9 @@ dem:
   time_step_fraction: 0.1
   rest_kinetic_energy_ratio: 1.0e-4
   rest_time: 0.25
+  # The deposit is at rest once the kinetic energy has stayed below a thousandth of its peak for
+  # rest_time (7.7 s after failure; paper: about 8 s). Waiting for the mean per grain to fall below
+  # the ratio above as well waits for the last few detached grains creeping at the front (10.7 s):
+  # 3 s more, which moved the deposit by less than a second packing of the same grains does
+  # (profile RMS 0.07 m, run-out 0.74 m, fraction on the slip plane unchanged).
+  rest_kinetic_energy_fraction: 1.0e-3

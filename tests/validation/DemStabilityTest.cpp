@@ -228,3 +228,58 @@ TEST(DemStability, VerletSkinOfTheCandidatePairsChangesNoTrajectory) {
   ASSERT_EQ(none.size(), skin.size());
   EXPECT_EQ(differingGrains(none, skin), 0u);
 }
+
+// The peak-fraction rest criterion on a sphere bouncing to rest on a floor (e = 0.5): the run ends once
+// the kinetic energy has stayed below the fraction of its peak (the first impact) for rest_time, not
+// before; and a run restored from a state taken between the bounces (the peak is in the state) ends at
+// the same step.
+TEST(DemStability, RestAtAFractionOfThePeakKineticEnergyAndItsRestart) {
+  DemSettings s;
+  s.normal_law = "linear";
+  s.tangential_law = "linear";
+  s.contact.normal_stiffness = 1e4;
+  s.contact.restitution = 0.5;
+  s.contact.friction = 0.0;
+  s.wall_friction = 0.0;
+  s.gravity = Vec3(0.0, -9.81, 0.0);
+  s.rest_kinetic_energy = 1e-300;  // the per-particle rule off
+  s.rest_time = 0.02;
+  s.rest_peak_kinetic_energy_fraction = 1e-3;
+  auto make = [&] {
+    DemParticles p;
+    p.add(SuperQuadric::sphere(0.005), 2500.0, Vec3(0.0, 0.05, 0.0));
+    DemSolver solver(s, std::move(p));
+    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
+    return solver;
+  };
+  DemSolver solver = make();
+  double peak = 0.0, below_since = -1.0;
+  DemState mid;
+  bool have_mid = false;
+  const bool rested = solver.runUntilRest(2.0, [&](const DemSolver& d) {
+    const double ke = d.kineticEnergy();
+    peak = std::max(peak, ke);
+    if (ke < 1e-3 * peak) {
+      if (below_since < 0.0) below_since = d.time();
+    } else {
+      below_since = -1.0;
+    }
+    if (!have_mid && d.time() > 0.2) {  // after the first bounces, before rest
+      mid = d.state();
+      have_mid = true;
+    }
+  });
+  ASSERT_TRUE(rested);
+  ASSERT_TRUE(have_mid);
+  std::printf("peak kinetic energy %.4g J; below a thousandth of it from t = %.4f s, at rest at t = %.4f s\n", peak,
+              below_since, solver.time());
+  EXPECT_GT(below_since, 0.2);  // the sphere bounced (peak at the first impact, ~0.1 s) before settling
+  EXPECT_NEAR(solver.time() - below_since, s.rest_time, 2.0 * solver.timeStep());
+  EXPECT_LT(solver.kineticEnergy(), 1e-3 * peak);
+  EXPECT_NEAR(mid.peak_kinetic_energy, peak, 1e-12 * peak);
+
+  DemSolver again = make();
+  again.restore(mid);
+  ASSERT_TRUE(again.continueUntilRest(2.0, [](const DemSolver&) {}));
+  EXPECT_EQ(again.stepCount(), solver.stepCount());
+}

@@ -107,6 +107,7 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
   dem::DemSettings st = landslideDemSettings(scene, grainShapes(scene), t.fill.solid_density);
   st.periodic_z = true;
   st.width = t.slice_thickness;
+  st.rest_peak_kinetic_energy_fraction = scene.number("dem.rest_kinetic_energy_fraction");
   const auto& prof = t.ground.profile;
   double ytop = -1e300, ybot = 1e300;
   for (const auto& q : prof) ytop = std::max(ytop, q.y), ybot = std::min(ybot, q.y);

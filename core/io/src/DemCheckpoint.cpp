@@ -60,6 +60,7 @@ void writeDemState(hid_t f, const dem::DemState& s) {
   writeScalar(f, "time", H5T_NATIVE_DOUBLE, s.time);
   writeScalar(f, "time_step", H5T_NATIVE_DOUBLE, s.time_step);
   writeScalar(f, "rest_since", H5T_NATIVE_DOUBLE, s.rest_since);
+  writeScalar(f, "peak_kinetic_energy", H5T_NATIVE_DOUBLE, s.peak_kinetic_energy);
   writeScalar(f, "step", H5T_NATIVE_UINT64, s.step);
   writeScalar(f, "forces_valid", H5T_NATIVE_INT, s.forces_valid ? 1 : 0);
   const dem::DemRunProgress& r = s.progress;
@@ -105,6 +106,9 @@ dem::DemState readDemState(hid_t f, const std::filesystem::path& path) {
   s.time = readScalar<double>(f, path, "time", H5T_NATIVE_DOUBLE);
   s.time_step = readScalar<double>(f, path, "time_step", H5T_NATIVE_DOUBLE);
   s.rest_since = readScalar<double>(f, path, "rest_since", H5T_NATIVE_DOUBLE);
+  // Absent from checkpoints written before the peak-fraction rest criterion: the peak restarts there.
+  if (H5Aexists(f, "peak_kinetic_energy") > 0)
+    s.peak_kinetic_energy = readScalar<double>(f, path, "peak_kinetic_energy", H5T_NATIVE_DOUBLE);
   s.step = readScalar<std::uint64_t>(f, path, "step", H5T_NATIVE_UINT64);
   s.forces_valid = readScalar<int>(f, path, "forces_valid", H5T_NATIVE_INT) != 0;
   if (!(s.time_step > 0.0)) throw CheckpointError(path.string() + ": DEM state has no positive time step");

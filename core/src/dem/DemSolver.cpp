@@ -108,6 +108,7 @@ void DemSolver::moveMesh(const std::string& name, const Vec3& offset, const Vec3
 DemParticles& DemSolver::mutableParticles() {
   forces_valid_ = false;
   rest_since_ = -1.0;
+  peak_kinetic_energy_ = 0.0;
   pair_records_.clear();
   wall_records_.clear();
   pairs_built_at_.clear();
@@ -394,7 +395,13 @@ void DemSolver::guard() const {
 }
 
 void DemSolver::updateRest() {
-  if (meanKineticEnergy() < settings_.rest_kinetic_energy) {
+  bool quiet_against_peak = false;
+  if (settings_.rest_peak_kinetic_energy_fraction > 0.0) {
+    const double ke = kineticEnergy();
+    peak_kinetic_energy_ = std::max(peak_kinetic_energy_, ke);
+    quiet_against_peak = ke < settings_.rest_peak_kinetic_energy_fraction * peak_kinetic_energy_;
+  }
+  if (quiet_against_peak || meanKineticEnergy() < settings_.rest_kinetic_energy) {
     if (rest_since_ < 0.0) rest_since_ = time_;
   } else {
     rest_since_ = -1.0;
@@ -419,6 +426,7 @@ DemState DemSolver::state() const {
   s.time = time_;
   s.time_step = dt_;
   s.rest_since = rest_since_;
+  s.peak_kinetic_energy = peak_kinetic_energy_;
   s.step = step_;
   s.forces_valid = forces_valid_;
   storeParticles(particles_, s);
@@ -457,6 +465,7 @@ void DemSolver::restore(const DemState& s) {
   time_ = s.time;
   dt_ = s.time_step;
   rest_since_ = s.rest_since;
+  peak_kinetic_energy_ = s.peak_kinetic_energy;
   step_ = s.step;
   forces_valid_ = s.forces_valid;
 }

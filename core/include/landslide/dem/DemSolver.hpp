@@ -35,6 +35,10 @@ struct DemSettings {
   double max_overlap_ratio = 0.25;  // guard: overlap / smaller equivalent radius
   double rest_kinetic_energy = 1e-8;  // J per particle: at rest below this ...
   double rest_time = 0.05;            // ... for this long (s)
+  // Also at rest once the total kinetic energy has stayed below this fraction of its peak in the run
+  // for rest_time (0: off). A run-out's deposit stops long before its last few detached grains do, and
+  // those grains alone keep the mean per particle above any tolerance that is not set by them.
+  double rest_peak_kinetic_energy_fraction = 0.0;
   // Verlet skin of the broad phase, as a fraction of the largest bounding radius: the candidate pairs
   // are kept until some particle has moved half the skin. Forces do not depend on it (a pair counts
   // only where the bounding spheres overlap), only the cost does.
@@ -150,6 +154,7 @@ class DemSolver {
   std::uint64_t step_ = 0;
   bool forces_valid_ = false;
   double rest_since_ = -1.0;
+  double peak_kinetic_energy_ = 0.0;  // of this run, for rest_peak_kinetic_energy_fraction
   DemDiagnostics diagnostics_;
   double effective_modulus_ = 0.0, effective_shear_modulus_ = 0.0;
   double wall_modulus_ = 0.0, wall_shear_modulus_ = 0.0;
@@ -158,6 +163,7 @@ class DemSolver {
 template <class Callback>
 bool DemSolver::runUntilRest(double max_time, Callback&& after_step) {
   rest_since_ = -1.0;
+  peak_kinetic_energy_ = 0.0;
   return continueUntilRest(time_ + max_time, after_step);
 }
 

@@ -29,6 +29,7 @@ struct DemRunProgress {
 
 struct DemState {
   double time = 0.0, time_step = 0.0, rest_since = -1.0;
+  double peak_kinetic_energy = 0.0;  // of the run so far (the peak-fraction rest criterion)
   std::uint64_t step = 0;
   bool forces_valid = false;
   // Particles (structure of arrays, as DemParticles; shapes as semi-axes and blockiness).
