@@ -17,6 +17,7 @@ add_library(landslide_core
   src/WendlandC2Kernel.cpp
   src/coupling/DepositMeasures.cpp
   src/coupling/GrainFill.cpp
+  src/coupling/HeapMeasures.cpp
   src/coupling/MobilisedRegion.cpp
   src/coupling/ParticleCloud.cpp
   src/coupling/RunoutGround.cpp

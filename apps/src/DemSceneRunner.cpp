@@ -19,19 +19,13 @@
 #include "MeshFile.hpp"
 #include "landslide/coupling/DepositMeasures.hpp"
 #include "landslide/coupling/GrainFill.hpp"
+#include "landslide/coupling/HeapMeasures.hpp"
 #include "landslide/dem/ContactGeometry.hpp"
 #include "landslide/io/DemCheckpoint.hpp"
 
 namespace fs = std::filesystem;
 
 namespace landslide::app {
-
-double lubeRunout(double a) { return a < 2.3 ? 1.2 * a : 1.9 * std::pow(a, 2.0 / 3.0); }
-double lajeunesseRunout(double a) {
-  if (a < 1.8) return 1.2 * a;
-  if (a > 2.8) return 1.9 * std::pow(a, 2.0 / 3.0);
-  return std::numeric_limits<double>::quiet_NaN();
-}
 
 void preflightDemScene(const Scene& scene, const fs::path& scene_file) {
   const DemScene ds = demSceneFrom(scene, scene_file);
@@ -155,51 +149,22 @@ Vec3 inclineNormal(const DemScene& ds) {
 // A deposit front within a mean diameter of the end wall was stopped by it.
 bool reachesEndWall(double front, const DemScene& ds) { return front >= ds.floor_length - ds.particles.diameter; }
 
-// The heap of the repose set-up. Its free surface: the highest grain top in columns one mean diameter
-// wide from the back wall to the deposit front. The angle: a least-squares line through the columns
-// whose surface lies between 20% and 80% of the apex height (the highest column), the part of the heap
-// away from the apex at the back wall and from the toe, where single grains that rolled out lie in a
-// thin tail. The solid fraction: the grain volume of the centres more than d below that line and
-// above y = d, inside the fitted x range, over that region's area times the slice.
+// The repose set-up's heap (core/coupling's measureHeap) as summary.json reports it.
 nlohmann::json reposeMeasure(const DemParticles& p, const DemScene& ds) {
-  const double d = ds.particles.diameter, W = ds.slice_thickness;
-  const double front = depositFront(p, 2.0 * d).x;
-  const int bins = std::max(1, static_cast<int>(std::ceil(front / d)));
-  std::vector<double> top(bins, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const int b = static_cast<int>(std::floor(p.position[i].x() / d));
-    if (b >= 0 && b < bins) top[b] = std::max(top[b], topOf(p, i));
-  }
-  const double apex = *std::max_element(top.begin(), top.end());
-  std::vector<std::pair<double, double>> used;  // (x, surface) of the fitted columns
-  for (int b = 0; b < bins; ++b)
-    if (top[b] >= 0.2 * apex && top[b] <= 0.8 * apex) used.emplace_back((b + 0.5) * d, top[b]);
-  const int n = static_cast<int>(used.size());
-  nlohmann::json j = {{"front_m", front}, {"apex_height_m", apex}, {"fit_columns", n}, {"gate_speed_m_s", ds.gate_speed}};
-  if (n < 3) {
+  const coupling::HeapMeasures m = coupling::measureHeap(p, ds.particles.diameter, ds.slice_thickness);
+  nlohmann::json j = {{"front_m", m.front}, {"apex_height_m", m.apex_height}, {"fit_columns", m.fit_columns},
+                      {"gate_speed_m_s", ds.gate_speed}};
+  if (!m.angle_deg) {
     j["angle_deg"] = nullptr;
     j["solid_fraction"] = nullptr;
     j["warning"] = "fewer than three surface columns to fit: the heap is too small for its grains";
     return j;
   }
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& [x, y] : used) sx += x, sy += y, sxx += x * x, sxy += x * y;
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), icpt = (sy - slope * sx) / n;
-  double rss = 0.0;
-  for (const auto& [x, y] : used) rss += std::pow(y - (icpt + slope * x), 2);
-  const double x0 = used.front().first - 0.5 * d, x1 = used.back().first + 0.5 * d;
-  double vol = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3& c = p.position[i];
-    if (c.x() >= x0 && c.x() <= x1 && c.y() > d && c.y() < icpt + slope * c.x() - d) vol += p.shape[i].volume();
-  }
-  auto height = [&](double x) { return std::max(0.0, icpt + slope * x - 2.0 * d); };
-  const double area = 0.5 * (height(x0) + height(x1)) * (x1 - x0);
-  j["angle_deg"] = std::atan(-slope) * 180.0 / M_PI;
-  j["fit_rms_m"] = std::sqrt(rss / n);
-  j["toe_m"] = slope < 0.0 ? -icpt / slope : front;  // where the fitted line meets the floor
-  j["solid_fraction"] = area > 0.0 ? nlohmann::json(vol / (area * W)) : nlohmann::json(nullptr);
-  j["reached_end_wall"] = reachesEndWall(front, ds);
+  j["angle_deg"] = *m.angle_deg;
+  j["fit_rms_m"] = *m.fit_rms;
+  j["toe_m"] = *m.toe;
+  j["solid_fraction"] = m.solid_fraction ? nlohmann::json(*m.solid_fraction) : nlohmann::json(nullptr);
+  j["reached_end_wall"] = reachesEndWall(m.front, ds);
   if (j["reached_end_wall"].get<bool>())
     j["warning"] = "the heap reached the end wall: its angle is not that of a free heap; lengthen column.floor_length";
   return j;
@@ -428,13 +393,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   if (ds.setup != "incline" && progress.phase != "settle")
     summary["settle"] = {{"rest_reached", progress.settle_rest_reached}, {"time_s", progress.settle_end_time}};
   if (ds.setup == "packing" && out.ok) {
-    const double bed = maxTop(p);
-    // Solid fraction of the bed's middle, away from the floor and the free surface.
-    const double lo = 0.2 * bed, hi = 0.8 * bed;
-    double vol = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.position[i].y() > lo && p.position[i].y() < hi) vol += p.shape[i].volume();
-    summary["packing"] = {{"bed_height_m", bed}, {"solid_fraction", vol / (L0 * (hi - lo) * W)},
+    summary["packing"] = {{"bed_height_m", maxTop(p)}, {"solid_fraction", coupling::bedSolidFraction(p, L0, W)},
                           {"particles", p.size()}};
   }
   if (ds.setup == "column_collapse" && out.ok) {
@@ -450,9 +409,9 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
                           {"initial_height_m", progress.initial_height},
                           {"aspect_ratio", a},
                           {"detached_particles", f.detached}};
-    const double laj = lajeunesseRunout(a);
-    summary["references"] = {{"lube_2005_normalised_runout", lubeRunout(a)},
-                             {"lajeunesse_2005_normalised_runout", std::isnan(laj) ? nlohmann::json(nullptr) : nlohmann::json(laj)}};
+    const std::optional<double> laj = coupling::lajeunesseRunout(a);
+    summary["references"] = {{"lube_2005_normalised_runout", coupling::lubeRunout(a)},
+                             {"lajeunesse_2005_normalised_runout", laj ? nlohmann::json(*laj) : nlohmann::json(nullptr)}};
     summary["release"] = {{"time_s", progress.release_time},
                           {"rest_reached", progress.runout_rest_reached},
                           {"duration_s", solver.time() - progress.release_time}};

@@ -1,12 +1,14 @@
 // The SPH->DEM hand-over arithmetic of core/coupling against closed forms: the mobilised region of a
 // circular slip surface under a flat surface (a circular segment), refusals of slip surfaces that do
 // not bound a mass, the grain fill (inside the region, overlaps within the DEM guard, the solid
-// fraction asked for), and the velocity map (Shepard: a uniform field comes back exactly).
+// fraction asked for), the velocity map (Shepard: a uniform field comes back exactly), and the heap and bed
+// measures of the DEM set-ups on lattices of known slope and packing.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "landslide/coupling/GrainFill.hpp"
+#include "landslide/coupling/HeapMeasures.hpp"
 #include "landslide/coupling/MobilisedRegion.hpp"
 #include "landslide/coupling/VelocityMap.hpp"
 
@@ -101,4 +103,56 @@ TEST(VelocityMap, UniformFieldComesBackExactly) {
   const std::vector<Vec3> pts = {Vec3(3.1, 2.2, 0.7), Vec3(0.1, 0.1, 0.0), Vec3(50, 50, 0)};
   const auto out = interpolateVelocity(c, v, all, 1.3, pts);
   for (const Vec3& u : out) EXPECT_NEAR((u - Vec3(1.5, -0.4, 0.0)).norm(), 0.0, 1e-12);
+}
+
+namespace {
+// Spheres of diameter d on a simple-cubic lattice (solid fraction pi/6) under the line
+// y = H - tan(theta) x, against a back wall at x = 0, in a slice of 4 d.
+landslide::dem::DemParticles latticeHeap(double d, double H, double theta_deg) {
+  landslide::dem::DemParticles p;
+  const double t = std::tan(theta_deg * M_PI / 180.0);
+  for (int i = 0; (i + 0.5) * d < H / t; ++i)
+    for (int j = 0; (j + 1.0) * d < H - t * (i + 0.5) * d; ++j)
+      for (int k = 0; k < 4; ++k)
+        p.add(landslide::dem::SuperQuadric::sphere(0.5 * d), 2500.0, Vec3((i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d));
+  return p;
+}
+}  // namespace
+
+TEST(HeapMeasures, LatticeHeapGivesBackItsSlopeAndPackingFraction) {
+  // The heap's surface steps with the lattice (up to a grain), so the fitted angle is good to about a
+  // grain over the fitted length; the solid fraction of the simple-cubic lattice is pi/6 = 0.524.
+  const double d = 0.01;
+  for (double theta : {20.0, 30.0}) {
+    const HeapMeasures m = measureHeap(latticeHeap(d, 0.2, theta), d, 4 * d);
+    ASSERT_TRUE(m.angle_deg.has_value());
+    ASSERT_TRUE(m.solid_fraction.has_value());
+    std::printf("lattice heap at %.0f deg: measured %.2f deg over %d columns, solid fraction %.3f\n", theta,
+                *m.angle_deg, m.fit_columns, *m.solid_fraction);
+    EXPECT_NEAR(*m.angle_deg, theta, 1.0);
+    EXPECT_NEAR(*m.solid_fraction, M_PI / 6.0, 0.04);
+    EXPECT_NEAR(*m.toe, 0.2 / std::tan(theta * M_PI / 180.0), 2.0 * d);
+  }
+  // Too few columns to fit: no angle, no fraction.
+  const HeapMeasures tiny = measureHeap(latticeHeap(d, 0.02, 30.0), d, 4 * d);
+  EXPECT_FALSE(tiny.angle_deg.has_value());
+}
+
+TEST(HeapMeasures, BedSolidFractionOfASimpleCubicLatticeIsPiOverSix) {
+  landslide::dem::DemParticles p;
+  const double d = 0.01;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int k = 0; k < 4; ++k)
+        p.add(landslide::dem::SuperQuadric::sphere(0.5 * d), 2500.0, Vec3((i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d));
+  // The middle layer (0.2 to 0.8 of 0.2 m) holds 12 whole lattice rows: exactly pi/6.
+  EXPECT_NEAR(bedSolidFraction(p, 10 * d, 4 * d), M_PI / 6.0, 1e-9);
+}
+
+TEST(ColumnCollapseLaws, LubeAndLajeunesseAsQuoted) {
+  EXPECT_NEAR(lubeRunout(1.0), 1.2, 1e-12);
+  EXPECT_NEAR(lubeRunout(3.0), 1.9 * std::pow(3.0, 2.0 / 3.0), 1e-12);
+  EXPECT_NEAR(*lajeunesseRunout(1.0), 1.2, 1e-12);
+  EXPECT_FALSE(lajeunesseRunout(2.0).has_value());  // transitional
+  EXPECT_NEAR(*lajeunesseRunout(3.0), 1.9 * std::pow(3.0, 2.0 / 3.0), 1e-12);
 }
