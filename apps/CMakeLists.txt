@@ -22,8 +22,10 @@ add_library(landslide_app STATIC
   src/Version.cpp
   src/VtuWriter.cpp
   src/pipeline/DemRunoutPhase.cpp
+  src/pipeline/DemSetupPhases.cpp
   src/pipeline/DepositPhase.cpp
   src/pipeline/LandslidePipeline.cpp
+  src/pipeline/PhaseRunner.cpp
   src/pipeline/SphFailurePhase.cpp
   src/pipeline/TransitionPhase.cpp
 )

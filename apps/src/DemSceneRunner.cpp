@@ -17,6 +17,8 @@
 #include "DemScene.hpp"
 #include "DemVtuWriter.hpp"
 #include "MeshFile.hpp"
+#include "pipeline/DemSetupPhases.hpp"
+#include "pipeline/PhaseRunner.hpp"
 #include "landslide/coupling/DepositMeasures.hpp"
 #include "landslide/coupling/GrainFill.hpp"
 #include "landslide/coupling/HeapMeasures.hpp"
@@ -230,7 +232,7 @@ std::string checkpointSceneYaml(const Scene& scene, const DemScene& ds) {
 RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
   const DemScene ds = demSceneFrom(scene, setup.scene_file);
   DemSolver solver = buildSolver(ds);
-  const double L0 = ds.column_width, H0 = ds.column_height, W = ds.slice_thickness;
+  const double L0 = ds.column_width, W = ds.slice_thickness;
   const double th = ds.incline_angle_deg * M_PI / 180.0;
   const Vec3 downhill(std::cos(th), -std::sin(th), 0.0);
   dem::DemRunProgress progress;
@@ -284,6 +286,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
                                  {"phase", setup.dem_restart->progress.phase}};
   const auto wall0 = std::chrono::steady_clock::now();
   const std::uint64_t first_step = solver.stepCount();
+  nlohmann::json phase_records = nlohmann::json::array();
   std::uint64_t particle_steps = 0;
   auto after_step = [&](const DemSolver& s) {
     particle_steps += s.particles().size();
@@ -291,67 +294,13 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   };
   try {
     recorder.snapshot(solver);
-    // The phases of a set-up, in order; a restart enters at the checkpoint's phase.
-    if (progress.phase == "incline") {
-      const Vec3 x0 = progress.incline_start;
-      const double end = std::min(ds.end_time, 1e30);
-      while (solver.time() < end && (solver.particles().position[0] - x0).dot(downhill) < ds.incline_length) {
-        solver.step();
-        after_step(solver);
-      }
-      // Stopped by time.end short of the length: a restart with a later end goes on.
-      if ((solver.particles().position[0] - x0).dot(downhill) >= ds.incline_length) progress.phase = "done";
-    }
-    if (progress.phase == "settle") {
-      progress.settle_rest_reached = solver.continueUntilRest(ds.settle_time, after_step);
-      progress.settle_end_time = solver.time();
-      if (ds.setup == "column_collapse" || ds.setup == "repose") {
-        // Trim the column to H0 and release it.
-        DemParticles& p = solver.mutableParticles();
-        std::vector<bool> keep(p.size());
-        for (std::size_t i = 0; i < p.size(); ++i) keep[i] = topOf(p, i) <= H0;
-        p.retain(keep);
-        for (std::size_t i = 0; i < p.size(); ++i) {
-          p.velocity[i].setZero();
-          p.angular_momentum[i].setZero();
-          p.angular_velocity[i].setZero();
-          p.initial_position[i] = p.position[i];
-        }
-        progress.initial_height = maxTop(p);
-        progress.release_time = solver.time();
-        if (ds.setup == "repose") {
-          progress.phase = "lift";
-        } else {
-          solver.setPlaneActive("gate", false);
-          progress.phase = "runout";
-        }
-        recorder.snapshot(solver);
-      } else {
-        progress.phase = "done";
-      }
-    }
-    if (progress.phase == "lift") {
-      // The gate rises at gate_speed from the release, its place a function of time alone (so a restart
-      // puts it back exactly), until its lower edge clears the column; then it is taken away.
-      const Vec3 up(0.0, ds.gate_speed, 0.0);
-      const double clear = progress.initial_height + 2.0 * ds.particles.diameter;
-      const double end = std::max(progress.release_time, ds.end_time);
-      auto lift = [&] { return (solver.time() - progress.release_time) * ds.gate_speed; };
-      while (lift() < clear && solver.time() < end) {
-        solver.moveMesh("gate", lift() * Vec3::UnitY(), up);
-        solver.step();
-        after_step(solver);
-      }
-      if (lift() >= clear) {
-        solver.setMeshActive("gate", false);
-        progress.phase = "runout";
-      }
-    }
-    if (progress.phase == "runout") {
-      progress.runout_rest_reached = solver.continueUntilRest(std::max(progress.release_time, ds.end_time), after_step);
-      // Stopped by time.end before rest: a restart with a later end goes on.
-      if (progress.runout_rest_reached) progress.phase = "done";
-    }
+    // The phases of the set-up, in order (pipeline/DemSetupPhases.hpp); a restart enters at the
+    // checkpoint's phase.
+    DemSetupRun run{ds, solver, progress, after_step, [&](const DemSolver& s) { recorder.snapshot(s); }};
+    RunContext context{dir, scene, setup, {}, {}, false, true, "", std::nullopt, std::nullopt, std::nullopt, &run};
+    runPhases(demSetupPhases(ds.setup), context,
+              setup.dem_restart ? demSetupResumePhase(progress.phase) : std::string(), "landslide: DEM ");
+    for (const auto& r : context.phases) phase_records.push_back(toJson(r));
     recorder.snapshot(solver);
   } catch (const NumericalFailure& e) {
     out.ok = false;
@@ -377,6 +326,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   summary["wall_time_s"] = wall;
   summary["particle_steps_per_second"] = wall > 0 ? particle_steps / wall : 0.0;
   summary["snapshots"] = recorder.count();
+  summary["phases"] = phase_records;
   summary["checkpoint"] = (dir / "checkpoint.h5").string();
   if (ds.setup == "incline" && out.ok) {
     const double t = solver.time(), s = (p.position[0] - progress.incline_start).dot(downhill);

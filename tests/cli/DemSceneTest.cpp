@@ -85,6 +85,14 @@ TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
   EXPECT_FALSE(ro["reached_end_wall"].get<bool>());
   EXPECT_TRUE(s["settle"]["rest_reached"].get<bool>());
   EXPECT_TRUE(s["release"]["rest_reached"].get<bool>());
+  // The set-up ran as its phase list, each phase on the one time axis after the one before.
+  ASSERT_EQ(s["phases"].size(), 3u) << s["phases"].dump();
+  const char* names[] = {"dem.settle", "dem.release", "dem.runout"};
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(s["phases"][k]["name"], names[k]);
+  EXPECT_EQ(s["phases"][2]["status"], "at_rest");
+  EXPECT_NEAR(s["phases"][1]["start_time_s"].get<double>(), s["phases"][0]["end_time_s"].get<double>(), 1e-12);
+  EXPECT_NEAR(s["phases"][2]["start_time_s"].get<double>(), s["release"]["time_s"].get<double>(), 1e-12);
+  EXPECT_LT(s["phases"][2]["particles"].get<long>(), s["phases"][0]["particles"].get<long>());  // trimmed to H0
   const double a = s["deposit"]["aspect_ratio"].get<double>();
   EXPECT_NEAR(a, 0.5, 0.05);  // trimmed to H0 within a grain
   // The deposit is lower than the column and ran out beyond the gate.

@@ -6,6 +6,7 @@
 #include "LandslideOutputs.hpp"
 #include "pipeline/DemRunoutPhase.hpp"
 #include "pipeline/DepositPhase.hpp"
+#include "pipeline/PhaseRunner.hpp"
 #include "pipeline/SphFailurePhase.hpp"
 #include "pipeline/TransitionPhase.hpp"
 
@@ -85,13 +86,7 @@ RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup&
     fs::create_directories(dir);
     writeFileAtomically(dir / "scene.yaml", scene.toYaml());
   }
-  for (const auto& phase : phases_to_run) {
-    if (c.finished || !c.ok) break;
-    if (!resume_at.empty() && phase->name() != resume_at) continue;  // ran before the checkpoint
-    resume_at.clear();
-    if (!setup.quiet) std::cerr << "landslide: phase " << phase->name() << "\n";
-    c.phases.push_back(phase->run(c));
-  }
+  runPhases(phases_to_run, c, resume_at, "landslide: ");
   double wall = 0.0;
   for (const auto& r : c.phases) wall += r.wall_time_s;
   nlohmann::json phases = nlohmann::json::array();

@@ -1,7 +1,8 @@
 #pragma once
 // A run as a list of phases that hand one state to the next (../shared/notes/pipeline-design.md):
 // each phase has one job, reads the artifacts of the phases before it from the RunContext and adds its
-// own. The landslide: sph (gravity, failure) -> transition -> dem.runout -> deposit.
+// own. The landslide: sph (gravity, failure) -> transition -> dem.runout -> deposit; the DEM set-ups
+// (pipeline/DemSetupPhases.hpp): dem.settle -> dem.release -> dem.lift -> dem.runout, or dem.incline.
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -53,6 +54,8 @@ struct RunoutArtifact {
   std::vector<std::pair<double, dem::DemParticles>> figure_states;
 };
 
+struct DemSetupRun;
+
 struct RunContext {
   std::filesystem::path dir;
   const Scene& scene;
@@ -66,6 +69,7 @@ struct RunContext {
   std::optional<RunOutcome> sph;
   std::optional<TransitionArtifact> transition;
   std::optional<RunoutArtifact> runout;
+  DemSetupRun* dem_setup = nullptr;  // a DEM set-up's solver and recorder (DemSetupPhases.hpp)
 };
 
 // A phase record as summary.json lists it, and back.
