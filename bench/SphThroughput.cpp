@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "landslide/SphSolver.hpp"
+#include "landslide/sph/SphSolver.hpp"
 
 using namespace landslide;
 

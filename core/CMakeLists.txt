@@ -1,20 +1,20 @@
 # The physics: plain C++ with Eigen and OpenMP, no VTK.
 add_library(landslide_core
-  src/ConstitutiveModel.cpp
-  src/CubicSplineKernel.cpp
-  src/DruckerPragerModel.cpp
-  src/FailureDetector.cpp
-  src/LimitEquilibrium.cpp
-  src/LinearElasticModel.cpp
-  src/NeighbourList.cpp
-  src/ParticleSet.cpp
-  src/SlopeGeometry.cpp
-  src/SmoothingKernel.cpp
-  src/SphEquations.cpp
-  src/SphSolver.cpp
-  src/StateGuard.cpp
-  src/WallBoundary.cpp
-  src/WendlandC2Kernel.cpp
+  src/geomech/ConstitutiveModel.cpp
+  src/sph/CubicSplineKernel.cpp
+  src/geomech/DruckerPragerModel.cpp
+  src/geomech/FailureDetector.cpp
+  src/geomech/LimitEquilibrium.cpp
+  src/geomech/LinearElasticModel.cpp
+  src/sph/NeighbourList.cpp
+  src/sph/ParticleSet.cpp
+  src/geomech/SlopeGeometry.cpp
+  src/sph/SmoothingKernel.cpp
+  src/sph/SphEquations.cpp
+  src/sph/SphSolver.cpp
+  src/sph/StateGuard.cpp
+  src/sph/WallBoundary.cpp
+  src/sph/WendlandC2Kernel.cpp
   src/coupling/DepositMeasures.cpp
   src/coupling/GrainFill.cpp
   src/coupling/HeapMeasures.cpp

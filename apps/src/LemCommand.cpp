@@ -4,7 +4,7 @@
 #include "Commands.hpp"
 #include "DemScene.hpp"
 #include "Scene.hpp"
-#include "landslide/LimitEquilibrium.hpp"
+#include "landslide/geomech/LimitEquilibrium.hpp"
 
 namespace landslide::app {
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include "landslide/SphSolver.hpp"
+#include "landslide/sph/SphSolver.hpp"
 
 namespace landslide::app {
 

@@ -8,7 +8,7 @@
 
 #include "ProgressReporter.hpp"
 #include "VtuWriter.hpp"
-#include "landslide/SphSolver.hpp"
+#include "landslide/sph/SphSolver.hpp"
 
 namespace landslide::app {
 

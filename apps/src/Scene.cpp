@@ -15,7 +15,7 @@
 
 #include "DemScene.hpp"
 #include "SceneSchema.hpp"
-#include "landslide/SmoothingKernel.hpp"
+#include "landslide/sph/SmoothingKernel.hpp"
 
 namespace landslide::app {
 

@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "landslide/SphSolver.hpp"
+#include "landslide/sph/SphSolver.hpp"
 
 namespace landslide::app {
 

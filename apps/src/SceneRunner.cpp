@@ -12,7 +12,7 @@
 #include "ProgressReporter.hpp"
 #include "RunAnalysis.hpp"
 #include "RunRecorder.hpp"
-#include "landslide/SphSolver.hpp"
+#include "landslide/sph/SphSolver.hpp"
 #include "landslide/io/Checkpoint.hpp"
 #include "landslide/io/DemCheckpoint.hpp"
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "Scene.hpp"
-#include "landslide/ParticleSet.hpp"
-#include "landslide/SolverState.hpp"
+#include "landslide/sph/ParticleSet.hpp"
+#include "landslide/sph/SolverState.hpp"
 #include "landslide/dem/DemState.hpp"
 #include "landslide/io/Checkpoint.hpp"
 

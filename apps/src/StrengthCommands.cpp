@@ -12,7 +12,7 @@
 #include "SceneRunner.hpp"
 #include "DemScene.hpp"
 #include "StrengthSearch.hpp"
-#include "landslide/LimitEquilibrium.hpp"
+#include "landslide/geomech/LimitEquilibrium.hpp"
 #include "landslide/io/Checkpoint.hpp"
 
 namespace fs = std::filesystem;

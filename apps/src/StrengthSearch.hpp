@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "landslide/SolverState.hpp"
+#include "landslide/sph/SolverState.hpp"
 
 namespace landslide::app {
 

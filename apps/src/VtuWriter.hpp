@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "landslide/ParticleSet.hpp"
+#include "landslide/sph/ParticleSet.hpp"
 
 class vtkDataObject;
 class vtkUnstructuredGrid;

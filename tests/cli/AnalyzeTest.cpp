@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "CommandRunner.hpp"
-#include "landslide/LimitEquilibrium.hpp"
+#include "landslide/geomech/LimitEquilibrium.hpp"
 
 using namespace landslide::testing;
 namespace fs = std::filesystem;

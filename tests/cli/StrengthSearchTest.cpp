@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CommandRunner.hpp"
-#include "landslide/LimitEquilibrium.hpp"
+#include "landslide/geomech/LimitEquilibrium.hpp"
 
 using namespace landslide::testing;
 namespace fs = std::filesystem;

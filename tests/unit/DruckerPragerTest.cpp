@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "landslide/DruckerPragerModel.hpp"
+#include "landslide/geomech/DruckerPragerModel.hpp"
 
 using namespace landslide;
 

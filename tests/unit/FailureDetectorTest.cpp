@@ -9,7 +9,7 @@
 #include <cmath>
 #include <functional>
 
-#include "landslide/FailureDetector.hpp"
+#include "landslide/geomech/FailureDetector.hpp"
 
 using landslide::FailureDetector;
 using landslide::FailureSettings;

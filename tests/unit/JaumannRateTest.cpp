@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "landslide/ConstitutiveModel.hpp"
+#include "landslide/geomech/ConstitutiveModel.hpp"
 
 using landslide::Mat3;
 

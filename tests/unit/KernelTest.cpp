@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "landslide/SmoothingKernel.hpp"
+#include "landslide/sph/SmoothingKernel.hpp"
 
 using namespace landslide;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "landslide/LimitEquilibrium.hpp"
+#include "landslide/geomech/LimitEquilibrium.hpp"
 
 using namespace landslide;
 

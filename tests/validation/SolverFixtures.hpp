@@ -1,6 +1,6 @@
 #pragma once
 // Settings shared by the validation tests: the paper's soil (Table 1) in a flat-topped column.
-#include "landslide/SphSolver.hpp"
+#include "landslide/sph/SphSolver.hpp"
 
 namespace landslide::testing {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "landslide/SolverState.hpp"
+#include "landslide/sph/SolverState.hpp"
 #include "landslide/dem/DemState.hpp"
 
 namespace landslide::io {

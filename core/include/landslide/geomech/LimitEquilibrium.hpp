@@ -4,7 +4,7 @@
 // more when it sits next to the classical one.
 #include <optional>
 
-#include "landslide/SlopeGeometry.hpp"
+#include "landslide/geomech/SlopeGeometry.hpp"
 
 namespace landslide {
 

@@ -1,4 +1,4 @@
-#include "landslide/LinearElasticModel.hpp"
+#include "landslide/geomech/LinearElasticModel.hpp"
 
 namespace landslide {
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "landslide/SmoothingKernel.hpp"
+#include "landslide/sph/SmoothingKernel.hpp"
 
 namespace landslide {
 

@@ -1,4 +1,4 @@
-#include "landslide/DruckerPragerModel.hpp"
+#include "landslide/geomech/DruckerPragerModel.hpp"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 
 #include "landslide/Domain.hpp"
-#include "landslide/ParticleSet.hpp"
+#include "landslide/sph/ParticleSet.hpp"
 
 namespace landslide {
 

@@ -1,4 +1,4 @@
-#include "landslide/SphEquations.hpp"
+#include "landslide/sph/SphEquations.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>

@@ -1,9 +1,9 @@
-#include "landslide/StateGuard.hpp"
+#include "landslide/sph/StateGuard.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "landslide/SphSolver.hpp"
+#include "landslide/sph/SphSolver.hpp"
 
 namespace landslide {
 

@@ -1,4 +1,4 @@
-#include "landslide/LimitEquilibrium.hpp"
+#include "landslide/geomech/LimitEquilibrium.hpp"
 
 #include <algorithm>
 #include <cmath>

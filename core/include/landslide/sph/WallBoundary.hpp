@@ -3,9 +3,9 @@
 // the soil around them (Adami, Hu & Adams 2012), so the wall neither sucks nor repels.
 // Fixed walls mirror the velocity (no slip); roller walls mirror only its normal part (free slip).
 #include "landslide/Domain.hpp"
-#include "landslide/NeighbourList.hpp"
-#include "landslide/ParticleSet.hpp"
-#include "landslide/SmoothingKernel.hpp"
+#include "landslide/sph/NeighbourList.hpp"
+#include "landslide/sph/ParticleSet.hpp"
+#include "landslide/sph/SmoothingKernel.hpp"
 
 namespace landslide {
 

@@ -1,4 +1,4 @@
-#include "landslide/CubicSplineKernel.hpp"
+#include "landslide/sph/CubicSplineKernel.hpp"
 
 #include <cmath>
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "landslide/Material.hpp"
+#include "landslide/geomech/Material.hpp"
 #include "landslide/Types.hpp"
 
 namespace landslide {

@@ -8,18 +8,18 @@
 #include <string>
 #include <vector>
 
-#include "landslide/ConstitutiveModel.hpp"
+#include "landslide/geomech/ConstitutiveModel.hpp"
 #include "landslide/Domain.hpp"
-#include "landslide/FailureDetector.hpp"
-#include "landslide/NeighbourList.hpp"
+#include "landslide/geomech/FailureDetector.hpp"
+#include "landslide/sph/NeighbourList.hpp"
 #include "landslide/NumericalFailure.hpp"
-#include "landslide/ParticleSet.hpp"
-#include "landslide/SlopeGeometry.hpp"
-#include "landslide/SmoothingKernel.hpp"
-#include "landslide/SolverState.hpp"
-#include "landslide/SphEquations.hpp"
-#include "landslide/StateGuard.hpp"
-#include "landslide/WallBoundary.hpp"
+#include "landslide/sph/ParticleSet.hpp"
+#include "landslide/geomech/SlopeGeometry.hpp"
+#include "landslide/sph/SmoothingKernel.hpp"
+#include "landslide/sph/SolverState.hpp"
+#include "landslide/sph/SphEquations.hpp"
+#include "landslide/sph/StateGuard.hpp"
+#include "landslide/sph/WallBoundary.hpp"
 
 namespace landslide {
 

@@ -1,9 +1,9 @@
-#include "landslide/ConstitutiveModel.hpp"
+#include "landslide/geomech/ConstitutiveModel.hpp"
 
 #include <stdexcept>
 
-#include "landslide/DruckerPragerModel.hpp"
-#include "landslide/LinearElasticModel.hpp"
+#include "landslide/geomech/DruckerPragerModel.hpp"
+#include "landslide/geomech/LinearElasticModel.hpp"
 
 namespace landslide {
 

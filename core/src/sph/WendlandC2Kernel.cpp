@@ -1,4 +1,4 @@
-#include "landslide/WendlandC2Kernel.hpp"
+#include "landslide/sph/WendlandC2Kernel.hpp"
 
 #include <cmath>
 

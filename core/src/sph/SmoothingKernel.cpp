@@ -1,9 +1,9 @@
-#include "landslide/SmoothingKernel.hpp"
+#include "landslide/sph/SmoothingKernel.hpp"
 
 #include <stdexcept>
 
-#include "landslide/CubicSplineKernel.hpp"
-#include "landslide/WendlandC2Kernel.hpp"
+#include "landslide/sph/CubicSplineKernel.hpp"
+#include "landslide/sph/WendlandC2Kernel.hpp"
 
 namespace landslide {
 

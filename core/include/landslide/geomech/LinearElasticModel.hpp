@@ -1,5 +1,5 @@
 #pragma once
-#include "landslide/ConstitutiveModel.hpp"
+#include "landslide/geomech/ConstitutiveModel.hpp"
 
 namespace landslide {
 

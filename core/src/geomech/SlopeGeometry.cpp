@@ -1,4 +1,4 @@
-#include "landslide/SlopeGeometry.hpp"
+#include "landslide/geomech/SlopeGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>

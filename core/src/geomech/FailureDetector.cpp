@@ -1,4 +1,4 @@
-#include "landslide/FailureDetector.hpp"
+#include "landslide/geomech/FailureDetector.hpp"
 
 #include <cmath>
 

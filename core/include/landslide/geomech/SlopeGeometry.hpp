@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "landslide/Domain.hpp"
-#include "landslide/ParticleSet.hpp"
+#include "landslide/sph/ParticleSet.hpp"
 
 namespace landslide {
 

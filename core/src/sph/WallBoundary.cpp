@@ -1,4 +1,4 @@
-#include "landslide/WallBoundary.hpp"
+#include "landslide/sph/WallBoundary.hpp"
 
 #include "landslide/ParallelFor.hpp"
 

@@ -1,4 +1,4 @@
-#include "landslide/SphSolver.hpp"
+#include "landslide/sph/SphSolver.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,9 +2,9 @@
 // The SPH right-hand sides for soil particles: continuity (eq. 1), velocity gradient and
 // momentum (eq. 2) with Monaghan artificial viscosity and the artificial-stress tensile correction.
 #include "landslide/Domain.hpp"
-#include "landslide/NeighbourList.hpp"
-#include "landslide/ParticleSet.hpp"
-#include "landslide/SmoothingKernel.hpp"
+#include "landslide/sph/NeighbourList.hpp"
+#include "landslide/sph/ParticleSet.hpp"
+#include "landslide/sph/SmoothingKernel.hpp"
 
 namespace landslide {
 

@@ -1,4 +1,4 @@
-#include "landslide/ParticleSet.hpp"
+#include "landslide/sph/ParticleSet.hpp"
 
 #include <stdexcept>
 

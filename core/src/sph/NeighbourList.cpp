@@ -1,4 +1,4 @@
-#include "landslide/NeighbourList.hpp"
+#include "landslide/sph/NeighbourList.hpp"
 
 #include <algorithm>
 #include <array>
