@@ -8,3 +8,7 @@ target_link_libraries(bench_scene_fuzz PRIVATE landslide_app)
 
 add_executable(bench_dem_throughput DemThroughput.cpp)
 target_link_libraries(bench_dem_throughput PRIVATE Landslide::core)
+
+find_package(CGAL REQUIRED)
+add_executable(bench_cgal_comparison CgalComparison.cpp)
+target_link_libraries(bench_cgal_comparison PRIVATE Landslide::core CGAL::CGAL)

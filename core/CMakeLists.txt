@@ -41,7 +41,9 @@ add_library(landslide_core
 )
 add_library(Landslide::core ALIAS landslide_core)
 target_include_directories(landslide_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(landslide_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# CGAL (header-only; exact predicates over GMP) for the polygon geometry of the hand-over.
+find_package(CGAL REQUIRED)
+target_link_libraries(landslide_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE CGAL::CGAL)
 target_compile_options(landslide_core PRIVATE -Wall -Wextra)
 
 # HDF5 checkpoint I/O, apart from the physics. Linked against the HDF5 that the VTK in use links

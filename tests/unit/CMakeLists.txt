@@ -1,5 +1,6 @@
 add_executable(unit_tests
   ContactCalibrationTest.cpp
+  CgalAgreementTest.cpp
   CouplingTest.cpp
   DemContactGeometryTest.cpp
   DemRollingResistanceLawTest.cpp
@@ -11,5 +12,7 @@ add_executable(unit_tests
   LimitEquilibriumTest.cpp
   SuperQuadricTest.cpp
 )
-target_link_libraries(unit_tests PRIVATE Landslide::core GTest::gtest_main)
+# CGAL (a declared dependency, scripts/install-deps.sh) as the independent reference of our geometry.
+find_package(CGAL REQUIRED)
+target_link_libraries(unit_tests PRIVATE Landslide::core GTest::gtest_main CGAL::CGAL)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,5 +1,8 @@
 #include "landslide/coupling/MobilisedRegion.hpp"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,7 +10,17 @@
 
 namespace landslide::coupling {
 
-Polygon2::Polygon2(std::vector<Point2> vertices) : v_(std::move(vertices)) {}
+using CgalKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+struct CgalRing {
+  CGAL::Polygon_2<CgalKernel> polygon;
+};
+
+Polygon2::Polygon2(std::vector<Point2> vertices) : v_(std::move(vertices)) {
+  auto ring = std::make_shared<CgalRing>();
+  for (const Point2& p : v_) ring->polygon.push_back(CgalKernel::Point_2(p.x, p.y));
+  cgal_ = std::move(ring);
+}
 
 double Polygon2::area() const {
   double a = 0.0;
@@ -16,23 +29,22 @@ double Polygon2::area() const {
 }
 
 bool Polygon2::contains(double x, double y) const {
-  bool in = false;
-  for (std::size_t i = 0, j = v_.size() - 1; i < v_.size(); j = i++)
-    if ((v_[i].y > y) != (v_[j].y > y) &&
-        x < (v_[j].x - v_[i].x) * (y - v_[i].y) / (v_[j].y - v_[i].y) + v_[i].x)
-      in = !in;
-  return in;
+  if (!cgal_ || v_.size() < 3) return false;
+  // The free function: the member asserts a simple polygon (in builds without NDEBUG, at every call),
+  // while a region's ring may touch itself where the slip surface meets the ground; the crossing count
+  // with exact predicates is what the test needs.
+  const auto& P = cgal_->polygon;
+  return CGAL::bounded_side_2(P.vertices_begin(), P.vertices_end(), CgalKernel::Point_2(x, y), CgalKernel()) ==
+         CGAL::ON_BOUNDED_SIDE;
 }
 
 double Polygon2::distanceToBoundary(double x, double y) const {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0, j = v_.size() - 1; i < v_.size(); j = i++) {
-    const double ex = v_[i].x - v_[j].x, ey = v_[i].y - v_[j].y;
-    const double l2 = ex * ex + ey * ey;
-    const double t = l2 > 0 ? std::clamp(((x - v_[j].x) * ex + (y - v_[j].y) * ey) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, std::hypot(x - v_[j].x - t * ex, y - v_[j].y - t * ey));
-  }
-  return best;
+  if (!cgal_) return best;
+  const CgalKernel::Point_2 q(x, y);
+  for (auto e = cgal_->polygon.edges_begin(); e != cgal_->polygon.edges_end(); ++e)
+    best = std::min(best, CGAL::squared_distance(q, *e));
+  return std::sqrt(best);
 }
 
 double Polygon2::xmin() const {
