@@ -1,6 +1,7 @@
 # The `landslide` command line: scene parsing, running, VTU/PVD writing, reports.
 add_library(landslide_app STATIC
   src/AnalyzeCommand.cpp
+  src/CalibrateCommand.cpp
   src/AtomicFile.cpp
   src/CheckCommand.cpp
   src/CompareCommand.cpp

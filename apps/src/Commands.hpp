@@ -51,7 +51,18 @@ struct CompareOptions {
   bool force = false;
 };
 
+struct CalibrateOptions {
+  std::string scene, out;
+  std::vector<std::string> sets;
+  double target_repose = 0.0;  // deg
+  std::optional<double> target_solid_fraction;
+  double low = 0.05, high = 1.0;  // grain friction searched
+  int max_trials = 8;
+  bool force = false;
+};
+
 int runCommand(const RunOptions& o);
+int calibrateCommand(const CalibrateOptions& o);
 int compareCommand(const CompareOptions& o);
 int analyzeCommand(const AnalyzeOptions& o);
 int criticalCohesionCommand(const SearchOptions& o);

@@ -54,6 +54,19 @@ int main(int argc, char** argv) {
   auto* fos_cmd = addSearch("factor-of-safety", "Strength-reduction factor of safety (c and tan(phi) reduced together)",
                             fos, "factor; default 0.5 to 3, tolerance 0.02");
 
+  CalibrateOptions cal;
+  auto* cal_cmd = app.add_subcommand("calibrate", "Grain friction (and rolling friction) for a target angle of repose, "
+                                                  "on a repose scene");
+  cal_cmd->add_option("scene", cal.scene, "Repose scene (solver: dem, dem.setup: repose)")->required();
+  cal_cmd->add_option("--target-repose", cal.target_repose, "Angle of repose to reach (deg)")->required();
+  cal_cmd->add_option("--target-solid-fraction", cal.target_solid_fraction, "Solid fraction to report against");
+  cal_cmd->add_option("--out", cal.out, "Output directory")->required();
+  cal_cmd->add_option("--low", cal.low, "Lowest grain friction tried (default 0.05)");
+  cal_cmd->add_option("--high", cal.high, "Highest grain friction tried (default 1.0)");
+  cal_cmd->add_option("--max-trials", cal.max_trials, "Trials after the two ends (default 8)");
+  cal_cmd->add_option("--set", cal.sets, "Override a scene key: KEY=VALUE")->take_all()->allow_extra_args(false);
+  cal_cmd->add_flag("--force", cal.force, "Overwrite an earlier calibration in --out");
+
   AnalyzeOptions an;
   auto* an_cmd = app.add_subcommand("analyze", "Run the Landslide filters on a finished run (slip surface, "
                                                "plastic strain grid, deposit, run-out)");
@@ -81,6 +94,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return checkCommand(check_scene, check_sets);
     if (*lem_cmd) return lemCommand(lem);
     if (*an_cmd) return analyzeCommand(an);
+    if (*cal_cmd) return calibrateCommand(cal);
     if (*cmp_cmd) return compareCommand(cmp);
     if (*cc_cmd) return criticalCohesionCommand(cc);
     if (*fos_cmd) return factorOfSafetyCommand(fos);

@@ -372,3 +372,54 @@ TEST(DemScene, SuperQuadricColumnWritesSurfacesOnTheGrainsShapesAndPoses) {
   EXPECT_LT(worst, 1e-6);
   fs::remove_all(dir);
 }
+
+// `landslide calibrate`: the grain friction that gives the repose heap a target angle, within 1 deg,
+// written as a scene fragment, with every trial in summary.json and trials.csv.
+TEST(Calibrate, GrainFrictionForATargetAngleOfReposeWithinOneDegree) {
+  const fs::path dir = freshScratch("calibrate");
+  const auto r = runLandslide("calibrate " + kScenes + "dem_repose.yaml --target-repose 15 --out " + (dir / "cal").string() +
+                                  " --set column.width=0.08 --set column.height=0.16 --set output.interval=1",
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(readAll(dir / "cal" / "summary.json"));
+  std::printf("%s\n", s["trials"].dump().c_str());
+  EXPECT_NEAR(s["target_repose_deg"].get<double>(), 15.0, 1e-12);
+  EXPECT_NEAR(s["angle_of_repose_deg"].get<double>(), 15.0, 1.0);
+  EXPECT_TRUE(s["within_tolerance"].get<bool>());
+  EXPECT_GT(s["solid_fraction"].get<double>(), 0.5);
+  const double mu = s["calibrated"]["contact.friction"].get<double>();
+  EXPECT_GT(mu, 0.05);
+  EXPECT_LT(mu, 1.0);
+  // The two ends bracket the target: the angle rises with friction.
+  const auto& t = s["trials"];
+  ASSERT_GE(t.size(), 3u);
+  EXPECT_LT(t[0]["angle_deg"].get<double>(), 15.0);
+  EXPECT_GT(t[1]["angle_deg"].get<double>(), 15.0);
+  // The calibrated trial's own run reports that angle, and the fragment holds that friction.
+  bool found = false;
+  for (const auto& trial : t)
+    if (std::abs(trial["value"].get<double>() - mu) < 1e-12) {
+      found = true;
+      const auto run = nlohmann::json::parse(readAll(fs::path(trial["dir"].get<std::string>()) / "summary.json"));
+      EXPECT_NEAR(run["repose"]["angle_deg"].get<double>(), s["angle_of_repose_deg"].get<double>(), 1e-12);
+    }
+  EXPECT_TRUE(found);
+  const std::string fragment = readAll(dir / "cal" / "calibrated.yaml");
+  EXPECT_NE(fragment.find("contact:\n  friction: "), std::string::npos) << fragment;
+  EXPECT_NEAR(std::stod(fragment.substr(fragment.find("friction: ") + 10)), mu, 1e-5 * mu);
+  EXPECT_TRUE(fs::exists(dir / "cal" / "trials.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(Calibrate, ANonReposeSceneOrAnImpossibleAngleIsRefusedAndWritesNothing) {
+  const fs::path dir = freshScratch("calibrate_bad");
+  const auto a = runLandslide("calibrate " + kScenes + "dem_packing.yaml --target-repose 25 --out " + (dir / "a").string(), dir);
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(a.err.find("dem.setup = 'packing'"), std::string::npos) << a.err;
+  EXPECT_FALSE(fs::exists(dir / "a"));
+  const auto b = runLandslide("calibrate " + kScenes + "dem_repose.yaml --target-repose 75 --out " + (dir / "b").string(), dir);
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.err.find("--target-repose 75"), std::string::npos) << b.err;
+  EXPECT_FALSE(fs::exists(dir / "b"));
+  fs::remove_all(dir);
+}
