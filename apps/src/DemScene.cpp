@@ -85,8 +85,8 @@ void applyContactKeys(const Scene& s, dem::DemSettings& st) {
   st.wall_rolling_friction = c.rolling_friction;
 }
 
-DemScene demSceneFrom(const Scene& s, const std::filesystem::path& scene_file) {
-  DemScene out;
+DemSetupSettings demSetupSettingsFrom(const Scene& s, const std::filesystem::path& scene_file) {
+  DemSetupSettings out;
   const auto str = [&](const char* k) { return std::get<std::string>(s.value(k)); };
   out.setup = str("dem.setup");
   out.particles = distributionOf(s);

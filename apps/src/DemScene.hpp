@@ -1,6 +1,7 @@
 #pragma once
-// A DEM scene (solver: dem) resolved from the scene keys: solver settings, particle distribution,
-// and the set-up (column collapse, packing, incline).
+// The DEM keys of a scene (solver: dem): which scenes are DEM ones, their key checks, and the settings
+// of a DEM set-up resolved from them (DemSetupSettings: solver settings, particle distribution, and
+// the set-up: column collapse, packing, incline, repose).
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -12,7 +13,7 @@
 
 namespace landslide::app {
 
-struct DemScene {
+struct DemSetupSettings {
   std::string setup;  // column_collapse, packing, incline, repose
   dem::DemSettings settings;
   dem::ParticleDistribution particles;
@@ -31,7 +32,7 @@ bool isDemScene(const Scene& scene);
 // and the landslide's grains read them alike.
 void applyContactKeys(const Scene& scene, dem::DemSettings& settings);
 // `scene_file` locates walls.mesh when it is relative.
-DemScene demSceneFrom(const Scene& scene, const std::filesystem::path& scene_file);
+DemSetupSettings demSetupSettingsFrom(const Scene& scene, const std::filesystem::path& scene_file);
 // Problems across DEM keys (Scene::parse reports them with the others); `where` names a key's line.
 void appendDemProblems(const Scene& scene, const std::function<std::string(const std::string&)>& where,
                        std::vector<std::string>& errors);

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 namespace landslide::app {
 
 void preflightDemScene(const Scene& scene, const fs::path& scene_file) {
-  const DemScene ds = demSceneFrom(scene, scene_file);
+  const DemSetupSettings ds = demSetupSettingsFrom(scene, scene_file);
   if (!ds.mesh.empty()) {
     try {
       (void)readMeshFile(ds.mesh);
@@ -60,7 +60,7 @@ double maxTop(const DemParticles& p) {
 // checkpoint.h5 beside it, so the last snapshot and the checkpoint are always the same good state.
 class DemRecorder {
  public:
-  DemRecorder(fs::path dir, const DemScene& ds, VtuEncoding encoding, bool quiet, std::string scene_yaml,
+  DemRecorder(fs::path dir, const DemSetupSettings& ds, VtuEncoding encoding, bool quiet, std::string scene_yaml,
               dem::DemRunProgress& progress)
       : dir_(std::move(dir)), ds_(ds), encoding_(encoding), quiet_(quiet), scene_yaml_(std::move(scene_yaml)),
         progress_(progress), pvd_(dir_ / "dem.pvd"), shapes_pvd_(dir_ / "dem_shapes.pvd") {
@@ -123,7 +123,7 @@ class DemRecorder {
     return s.particles().size() ? v / s.particles().size() : 0.0;
   }
   fs::path dir_;
-  const DemScene& ds_;
+  const DemSetupSettings& ds_;
   VtuEncoding encoding_;
   bool quiet_;
   std::string scene_yaml_;
@@ -143,16 +143,16 @@ void clearPreviousDemRun(const fs::path& dir) {
   fs::remove_all(dir / "dem_shapes", ec);
 }
 
-Vec3 inclineNormal(const DemScene& ds) {
+Vec3 inclineNormal(const DemSetupSettings& ds) {
   const double th = ds.incline_angle_deg * M_PI / 180.0;
   return {std::sin(th), std::cos(th), 0.0};
 }
 
 // A deposit front within a mean diameter of the end wall was stopped by it.
-bool reachesEndWall(double front, const DemScene& ds) { return front >= ds.floor_length - ds.particles.diameter; }
+bool reachesEndWall(double front, const DemSetupSettings& ds) { return front >= ds.floor_length - ds.particles.diameter; }
 
 // The repose set-up's heap (core/coupling's measureHeap) as summary.json reports it.
-nlohmann::json reposeMeasure(const DemParticles& p, const DemScene& ds) {
+nlohmann::json reposeMeasure(const DemParticles& p, const DemSetupSettings& ds) {
   const coupling::HeapMeasures m = coupling::measureHeap(p, ds.particles.diameter, ds.slice_thickness);
   nlohmann::json j = {{"front_m", m.front}, {"apex_height_m", m.apex_height}, {"fit_columns", m.fit_columns},
                       {"gate_speed_m_s", ds.gate_speed}};
@@ -173,7 +173,7 @@ nlohmann::json reposeMeasure(const DemParticles& p, const DemScene& ds) {
 }
 
 // The grains and walls of a scene at its start.
-DemSolver buildSolver(const DemScene& ds) {
+DemSolver buildSolver(const DemSetupSettings& ds) {
   std::mt19937 rng(ds.seed);
   DemParticles particles;
   const double L0 = ds.column_width, H0 = ds.column_height, W = ds.slice_thickness;
@@ -215,7 +215,7 @@ DemSolver buildSolver(const DemScene& ds) {
 
 // The resolved scene as a checkpoint keeps it: a relative walls.mesh made absolute, so a restart
 // finds the mesh wherever the checkpoint is.
-std::string checkpointSceneYaml(const Scene& scene, const DemScene& ds) {
+std::string checkpointSceneYaml(const Scene& scene, const DemSetupSettings& ds) {
   if (ds.mesh.empty() || fs::path(std::get<std::string>(scene.value("walls.mesh"))).is_absolute())
     return scene.toYaml();
   std::string quoted = "\"";
@@ -230,7 +230,7 @@ std::string checkpointSceneYaml(const Scene& scene, const DemScene& ds) {
 }  // namespace
 
 RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
-  const DemScene ds = demSceneFrom(scene, setup.scene_file);
+  const DemSetupSettings ds = demSetupSettingsFrom(scene, setup.scene_file);
   DemSolver solver = buildSolver(ds);
   const double L0 = ds.column_width, W = ds.slice_thickness;
   const double th = ds.incline_angle_deg * M_PI / 180.0;

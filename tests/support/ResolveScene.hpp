@@ -14,7 +14,7 @@ inline app::Scene resolveScene(const std::string& text, const std::string& origi
   app::Scene scene = app::Scene::parse(text, origin, {});
   (void)scene.solverSettings();
   if (app::isDemScene(scene)) {
-    const auto d = app::demSceneFrom(scene, origin);
+    const auto d = app::demSetupSettingsFrom(scene, origin);
     const dem::ContactModel model(d.settings.normal_law, d.settings.tangential_law, d.settings.rolling_law,
                                   d.settings.contact);
     (void)d.particles.shapeOf(d.particles.diameter);

@@ -36,7 +36,7 @@ double maxTop(const dem::DemParticles& p) {
   return h;
 }
 
-Vec3 downhillOf(const DemScene& ds) {
+Vec3 downhillOf(const DemSetupSettings& ds) {
   const double th = ds.incline_angle_deg * M_PI / 180.0;
   return {std::cos(th), -std::sin(th), 0.0};
 }
@@ -105,7 +105,7 @@ PhaseRecord DemGateLiftPhase::run(RunContext& c) {
   PhaseRecord rec = started(name(), r);
   // The gate rises at gate_speed from the release, its place a function of time alone (so a restart
   // puts it back exactly), until its lower edge clears the column; then it is taken away.
-  const DemScene& ds = r.scene;
+  const DemSetupSettings& ds = r.scene;
   const Vec3 up(0.0, ds.gate_speed, 0.0);
   const double clear = r.progress.initial_height + 2.0 * ds.particles.diameter;
   const double end = std::max(r.progress.release_time, ds.end_time);
@@ -139,7 +139,7 @@ PhaseRecord DemInclinePhase::run(RunContext& c) {
   DemSetupRun& r = runOf(c);
   const auto wall0 = Clock::now();
   PhaseRecord rec = started(name(), r);
-  const DemScene& ds = r.scene;
+  const DemSetupSettings& ds = r.scene;
   const Vec3 x0 = r.progress.incline_start, downhill = downhillOf(ds);
   const double end = std::min(ds.end_time, 1e30);
   auto travel = [&] { return (r.solver.particles().position[0] - x0).dot(downhill); };

@@ -19,7 +19,7 @@ namespace landslide::app {
 // What the set-up phases share: the resolved scene, the solver, the run's progress (checkpointed with
 // the state) and the recorder's hooks.
 struct DemSetupRun {
-  const DemScene& scene;
+  const DemSetupSettings& scene;
   dem::DemSolver& solver;
   dem::DemRunProgress& progress;
   std::function<void(const dem::DemSolver&)> after_step;  // history, snapshots, progress

@@ -204,6 +204,15 @@ void DemSolver::pairForces() {
   updateCandidatePairs();
   pair_slots_.resize(pairs_.size());
   auto& slots = pair_slots_;
+  // Each candidate's contact history of the last step, by one merge of the two key-sorted lists (the
+  // candidates are sorted by (i, j), and the records were written in that order), not a binary search
+  // per pair.
+  pair_history_.resize(pairs_.size());
+  for (std::size_t k = 0, r = 0; k < pairs_.size(); ++k) {
+    const std::uint64_t key = pairKey(pairs_[k].first, pairs_[k].second);
+    while (r < pair_records_.size() && pair_records_[r].key < key) ++r;
+    pair_history_[k] = r < pair_records_.size() && pair_records_[r].key == key ? static_cast<std::int32_t>(r) : -1;
+  }
   const auto& p = particles_;
   parallelForBalanced(0, pairs_.size(), [&](std::size_t k) {
     slots[k].touching = false;
@@ -222,7 +231,7 @@ void DemSolver::pairForces() {
     auto closedForm = [](const SuperQuadric& q) { return q.isSphere() || q.blockiness() == 2.0; };
     if (!(closedForm(p.shape[i]) && closedForm(p.shape[j])) && !orientedBoxesOverlap(a, b)) return;
     PairSlot& slot = slots[k];
-    const ContactHistory* old = findHistory(pair_records_, pairKey(i, j));
+    const ContactHistory* old = pair_history_[k] >= 0 ? &pair_records_[pair_history_[k]].history : nullptr;
     slot.history = old ? *old : ContactHistory{};
     const auto g = bodyContact(a, b, old ? &old->normal : nullptr);
     if (!g) return;

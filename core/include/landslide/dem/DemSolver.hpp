@@ -138,6 +138,7 @@ class DemSolver {
   DemSettings settings_;
   DemParticles particles_;
   std::vector<PairSlot> pair_slots_;
+  std::vector<std::int32_t> pair_history_;  // per candidate pair: its record of the last step, or -1
   std::vector<WallSum> wall_sums_;
   Domain domain_;
   ContactModel model_;
