@@ -204,6 +204,35 @@ TEST(DemContactLaw, RollingResistanceDeceleratesARollingSphereAtFiveSeventhsMuRG
   std::printf("rolling resistance: a = %.4f m/s^2 (5/7 mu_r g = %.4f)\n", a, 5.0 / 7.0 * 0.1 * 9.81);
 }
 
+namespace {
+// Closes the grains in a box of side L (six frictionless planes) and steps `steps` times: the largest
+// relative change of kinetic (translation and rotation) plus elastic energy, sampled every 100 steps.
+struct EnergyDrift {
+  double worst = 0.0;
+  std::size_t contact_steps = 0;
+};
+EnergyDrift runInClosedBox(DemSolver& solver, double L, int steps) {
+  solver.addPlane({"x0", Vec3::Zero(), Vec3::UnitX(), true});
+  solver.addPlane({"x1", Vec3(L, 0, 0), -Vec3::UnitX(), true});
+  solver.addPlane({"y0", Vec3::Zero(), Vec3::UnitY(), true});
+  solver.addPlane({"y1", Vec3(0, L, 0), -Vec3::UnitY(), true});
+  solver.addPlane({"z0", Vec3::Zero(), Vec3::UnitZ(), true});
+  solver.addPlane({"z1", Vec3(0, 0, L), -Vec3::UnitZ(), true});
+  solver.step();
+  const double e0 = solver.kineticEnergy() + solver.diagnostics().elastic_energy;
+  EnergyDrift d;
+  for (int k = 1; k < steps; ++k) {
+    solver.step();
+    d.contact_steps += solver.diagnostics().pair_contacts + solver.diagnostics().wall_contacts;
+    if (k % 100 == 0) {
+      const double e = solver.kineticEnergy() + solver.diagnostics().elastic_energy;
+      d.worst = std::max(d.worst, std::abs(e / e0 - 1.0));
+    }
+  }
+  return d;
+}
+}  // namespace
+
 TEST(DemContactLaw, FrictionlessElasticAssemblyConservesEnergyOverOneHundredThousandSteps) {
   DemSettings s = baseSettings("hertz", 1.0);
   s.time_step_fraction = 0.05;
@@ -220,24 +249,9 @@ TEST(DemContactLaw, FrictionlessElasticAssemblyConservesEnergyOverOneHundredThou
         p.velocity[id] = 0.5 * Vec3(u(rng), u(rng), u(rng));
       }
   DemSolver solver(s, std::move(p));
-  solver.addPlane({"x0", Vec3::Zero(), Vec3::UnitX(), true});
-  solver.addPlane({"x1", Vec3(L, 0, 0), -Vec3::UnitX(), true});
-  solver.addPlane({"y0", Vec3::Zero(), Vec3::UnitY(), true});
-  solver.addPlane({"y1", Vec3(0, L, 0), -Vec3::UnitY(), true});
-  solver.addPlane({"z0", Vec3::Zero(), Vec3::UnitZ(), true});
-  solver.addPlane({"z1", Vec3(0, 0, L), -Vec3::UnitZ(), true});
-  solver.step();
-  const double e0 = solver.kineticEnergy() + solver.diagnostics().elastic_energy;
-  double worst = 0.0;
-  std::size_t contacts = 0;
-  for (int k = 1; k < 100000; ++k) {
-    solver.step();
-    contacts += solver.diagnostics().pair_contacts + solver.diagnostics().wall_contacts;
-    if (k % 100 == 0) {
-      const double e = solver.kineticEnergy() + solver.diagnostics().elastic_energy;
-      worst = std::max(worst, std::abs(e / e0 - 1.0));
-    }
-  }
+  const EnergyDrift drift = runInClosedBox(solver, L, 100000);
+  const double worst = drift.worst;
+  const std::size_t contacts = drift.contact_steps;
   std::printf("energy drift over 1e5 steps: %.3g (contact-steps %zu)\n", worst, contacts);
   EXPECT_LT(worst, 0.01);
   EXPECT_GT(contacts, 10000u);  // the assembly really collides
@@ -310,24 +324,9 @@ TEST(DemContactLaw, FrictionlessElasticSuperQuadricAssemblyConservesEnergy) {
         p.angular_velocity[id] = p.angularVelocityFromMomentum(id);
       }
   DemSolver solver(s, std::move(p));
-  solver.addPlane({"x0", Vec3::Zero(), Vec3::UnitX(), true});
-  solver.addPlane({"x1", Vec3(L, 0, 0), -Vec3::UnitX(), true});
-  solver.addPlane({"y0", Vec3::Zero(), Vec3::UnitY(), true});
-  solver.addPlane({"y1", Vec3(0, L, 0), -Vec3::UnitY(), true});
-  solver.addPlane({"z0", Vec3::Zero(), Vec3::UnitZ(), true});
-  solver.addPlane({"z1", Vec3(0, 0, L), -Vec3::UnitZ(), true});
-  solver.step();
-  const double e0 = solver.kineticEnergy() + solver.diagnostics().elastic_energy;
-  double worst = 0.0;
-  std::size_t contacts = 0;
-  for (int k = 1; k < 100000; ++k) {
-    solver.step();
-    contacts += solver.diagnostics().pair_contacts + solver.diagnostics().wall_contacts;
-    if (k % 100 == 0) {
-      const double e = solver.kineticEnergy() + solver.diagnostics().elastic_energy;
-      worst = std::max(worst, std::abs(e / e0 - 1.0));
-    }
-  }
+  const EnergyDrift drift = runInClosedBox(solver, L, 100000);
+  const double worst = drift.worst;
+  const std::size_t contacts = drift.contact_steps;
   std::printf("super-quadric energy drift over 1e5 steps: %.3g (contact-steps %zu, %.3g s)\n", worst, contacts,
               solver.time());
   EXPECT_LT(worst, 0.01);
