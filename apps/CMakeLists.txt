@@ -22,6 +22,7 @@ add_library(landslide_app STATIC
   src/StrengthSearch.cpp
   src/Version.cpp
   src/VtuWriter.cpp
+  src/PlotScript.cpp
   src/pipeline/DemRunoutPhase.cpp
   src/pipeline/DemSetupPhases.cpp
   src/pipeline/DepositPhase.cpp

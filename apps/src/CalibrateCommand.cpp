@@ -4,7 +4,6 @@
 // search is regula falsi (Illinois) on the measured angle, which rises with friction.
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,6 +11,7 @@
 #include <sstream>
 
 #include "AtomicFile.hpp"
+#include "PlotScript.hpp"
 #include "Commands.hpp"
 #include "DemScene.hpp"
 #include "DemSceneRunner.hpp"
@@ -206,11 +206,7 @@ int calibrateCommand(const CalibrateOptions& o) {
     for (const auto& [k, v] : keys.items()) y << "  " << k.substr(std::string("contact.").size()) << ": " << v.get<double>() << "\n";
     writeFileAtomically(dir / "calibrated.yaml", y.str());
   }
-  writeFileAtomically(dir / "plot_calibration.py", kPlotScript);
-  const std::string cmd = "/usr/bin/python3 '" + (dir / "plot_calibration.py").string() + "' '" + dir.string() + "' 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0)
-    std::cerr << "warning: could not make " << (dir / "repose_calibration.png").string()
-              << " (needs /usr/bin/python3 with matplotlib)\n";
+  runPlotScript(dir, "plot_calibration.py", kPlotScript, dir / "repose_calibration.png");
   if (!calibrated) {
     std::cerr << "error: no trial came within " << tol << " deg of " << o.target_repose << " deg"
               << (best.ok ? " (closest " + std::to_string(best.angle) + " deg)" : std::string()) << "; see "

@@ -6,11 +6,11 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
 #include "AtomicFile.hpp"
+#include "PlotScript.hpp"
 #include "VtuWriter.hpp"
 #include "landslide/coupling/GrainFill.hpp"
 
@@ -154,15 +154,7 @@ bool writeLandslideFigure(const RunContext& c) {
   fs::create_directories(c.dir / "analysis");
   writeFileAtomically(c.dir / "analysis" / "figure6.csv", pts.str());
   writeFileAtomically(c.dir / "analysis" / "figure6_lines.csv", lines.str());
-  const fs::path script = c.dir / "plot_landslide.py";
-  writeFileAtomically(script, kFigureScript);
-  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + c.dir.string() + "' 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "warning: could not make " << (c.dir / "landslide.png").string()
-              << " (needs /usr/bin/python3 with matplotlib: apt-get install python3-matplotlib)\n";
-    return false;
-  }
-  return true;
+  return runPlotScript(c.dir, "plot_landslide.py", kFigureScript, c.dir / "landslide.png");
 }
 
 void writeParaviewScript(const RunContext& c) { writeFileAtomically(c.dir / "landslide.py", kParaviewScript); }

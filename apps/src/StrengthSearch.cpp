@@ -1,9 +1,8 @@
 #include "StrengthSearch.hpp"
 
-#include <cstdlib>
 #include <iostream>
 
-#include "AtomicFile.hpp"
+#include "PlotScript.hpp"
 
 namespace landslide::app {
 
@@ -95,15 +94,7 @@ fig.savefig(os.path.join(root, "displacement.png"), dpi=130)
 }  // namespace
 
 bool plotDisplacement(const std::filesystem::path& dir, const std::string&) {
-  const auto script = dir / "plot_displacement.py";
-  writeFileAtomically(script, kPlotScript);
-  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + dir.string() + "' 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "warning: could not make " << (dir / "displacement.png").string()
-              << " (needs /usr/bin/python3 with matplotlib: apt-get install python3-matplotlib)\n";
-    return false;
-  }
-  return true;
+  return runPlotScript(dir, "plot_displacement.py", kPlotScript, dir / "displacement.png");
 }
 
 }  // namespace landslide::app
