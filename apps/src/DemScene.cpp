@@ -85,6 +85,16 @@ void applyContactKeys(const Scene& s, dem::DemSettings& st) {
   st.wall_rolling_friction = c.rolling_friction;
 }
 
+Vec3 inclineNormal(const DemSetupSettings& ds) {
+  const double th = ds.incline_angle_deg * M_PI / 180.0;
+  return {std::sin(th), std::cos(th), 0.0};
+}
+
+Vec3 inclineDownhill(const DemSetupSettings& ds) {
+  const double th = ds.incline_angle_deg * M_PI / 180.0;
+  return {std::cos(th), -std::sin(th), 0.0};
+}
+
 DemSetupSettings demSetupSettingsFrom(const Scene& s, const std::filesystem::path& scene_file) {
   DemSetupSettings out;
   const auto str = [&](const char* k) { return std::get<std::string>(s.value(k)); };

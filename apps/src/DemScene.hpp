@@ -27,6 +27,10 @@ struct DemSetupSettings {
   bool write_shapes = false;
 };
 
+// The incline set-up's plane: its outward normal (sin, cos, 0) and the direction down it (cos, -sin, 0).
+Vec3 inclineNormal(const DemSetupSettings& ds);
+Vec3 inclineDownhill(const DemSetupSettings& ds);
+
 bool isDemScene(const Scene& scene);
 // The contact.* keys (laws, modulus, restitution, friction, rolling) into DEM settings: a DEM scene's
 // and the landslide's grains read them alike.

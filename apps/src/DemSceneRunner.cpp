@@ -50,11 +50,6 @@ using coupling::depositFront;
 using coupling::frontOf;
 using coupling::topOf;
 
-double maxTop(const DemParticles& p) {
-  double h = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) h = std::max(h, topOf(p, i));
-  return h;
-}
 
 // Snapshots (VTU + PVD), history rows and checkpoints of a DEM run. Every snapshot writes
 // checkpoint.h5 beside it, so the last snapshot and the checkpoint are always the same good state.
@@ -71,7 +66,7 @@ class DemRecorder {
   void afterStep(const DemSolver& s) {
     if (s.time() + 1e-12 >= progress_.next_history) {
       history_ << s.time() << "," << progress_.phase << "," << s.kineticEnergy() << "," << meanSpeed(s) << ","
-               << depositFront(s.particles(), 2.0 * ds_.particles.diameter).x << "," << maxTop(s.particles()) << ","
+               << depositFront(s.particles(), 2.0 * ds_.particles.diameter).x << "," << coupling::highestTop(s.particles()) << ","
                << s.diagnostics().pair_contacts << "," << s.diagnostics().wall_contacts << ","
                << s.diagnostics().max_overlap_ratio << "\n";
       progress_.next_history += ds_.history_interval;
@@ -141,11 +136,6 @@ void clearPreviousDemRun(const fs::path& dir) {
     fs::remove(dir / f, ec);
   fs::remove_all(dir / "dem", ec);
   fs::remove_all(dir / "dem_shapes", ec);
-}
-
-Vec3 inclineNormal(const DemSetupSettings& ds) {
-  const double th = ds.incline_angle_deg * M_PI / 180.0;
-  return {std::sin(th), std::cos(th), 0.0};
 }
 
 // A deposit front within a mean diameter of the end wall was stopped by it.
@@ -233,8 +223,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   const DemSetupSettings ds = demSetupSettingsFrom(scene, setup.scene_file);
   DemSolver solver = buildSolver(ds);
   const double L0 = ds.column_width, W = ds.slice_thickness;
-  const double th = ds.incline_angle_deg * M_PI / 180.0;
-  const Vec3 downhill(std::cos(th), -std::sin(th), 0.0);
+  const Vec3 downhill = inclineDownhill(ds);
   dem::DemRunProgress progress;
   if (setup.dem_restart) {
     solver.restore(*setup.dem_restart);  // throws std::invalid_argument before anything is written
@@ -330,7 +319,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   summary["checkpoint"] = (dir / "checkpoint.h5").string();
   if (ds.setup == "incline" && out.ok) {
     const double t = solver.time(), s = (p.position[0] - progress.incline_start).dot(downhill);
-    const double g = ds.gravity, mu = ds.settings.wall_friction;
+    const double g = ds.gravity, mu = ds.settings.wall_friction, th = ds.incline_angle_deg * M_PI / 180.0;
     const bool rolls = std::tan(th) < 3.5 * mu;
     summary["incline"] = {{"angle_deg", ds.incline_angle_deg},
                           {"travel_m", s},
@@ -343,7 +332,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   if (ds.setup != "incline" && progress.phase != "settle")
     summary["settle"] = {{"rest_reached", progress.settle_rest_reached}, {"time_s", progress.settle_end_time}};
   if (ds.setup == "packing" && out.ok) {
-    summary["packing"] = {{"bed_height_m", maxTop(p)}, {"solid_fraction", coupling::bedSolidFraction(p, L0, W)},
+    summary["packing"] = {{"bed_height_m", coupling::highestTop(p)}, {"solid_fraction", coupling::bedSolidFraction(p, L0, W)},
                           {"particles", p.size()}};
   }
   if (ds.setup == "column_collapse" && out.ok) {
@@ -355,7 +344,7 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
                          {"final_length_m", f.x},
                          {"normalised", (f.x - L0) / L0},
                          {"reached_end_wall", at_end}};
-    summary["deposit"] = {{"final_height_m", maxTop(p)},
+    summary["deposit"] = {{"final_height_m", coupling::highestTop(p)},
                           {"initial_height_m", progress.initial_height},
                           {"aspect_ratio", a},
                           {"detached_particles", f.detached}};

@@ -30,17 +30,6 @@ PhaseRecord& ended(PhaseRecord& p, const DemSetupRun& r, Clock::time_point wall0
   return p;
 }
 
-double maxTop(const dem::DemParticles& p) {
-  double h = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) h = std::max(h, coupling::topOf(p, i));
-  return h;
-}
-
-Vec3 downhillOf(const DemSetupSettings& ds) {
-  const double th = ds.incline_angle_deg * M_PI / 180.0;
-  return {std::cos(th), -std::sin(th), 0.0};
-}
-
 }  // namespace
 
 std::vector<std::unique_ptr<Phase>> demSetupPhases(const std::string& setup) {
@@ -87,7 +76,7 @@ PhaseRecord DemReleasePhase::run(RunContext& c) {
     p.angular_velocity[i].setZero();
     p.initial_position[i] = p.position[i];
   }
-  r.progress.initial_height = maxTop(p);
+  r.progress.initial_height = coupling::highestTop(p);
   r.progress.release_time = r.solver.time();
   if (r.scene.setup == "repose") {
     r.progress.phase = "lift";
@@ -140,7 +129,7 @@ PhaseRecord DemInclinePhase::run(RunContext& c) {
   const auto wall0 = Clock::now();
   PhaseRecord rec = started(name(), r);
   const DemSetupSettings& ds = r.scene;
-  const Vec3 x0 = r.progress.incline_start, downhill = downhillOf(ds);
+  const Vec3 x0 = r.progress.incline_start, downhill = inclineDownhill(ds);
   const double end = std::min(ds.end_time, 1e30);
   auto travel = [&] { return (r.solver.particles().position[0] - x0).dot(downhill); };
   while (r.solver.time() < end && travel() < ds.incline_length) {

@@ -27,7 +27,8 @@ struct DemSetupRun {
 };
 
 std::vector<std::unique_ptr<Phase>> demSetupPhases(const std::string& setup);
-// The phase a restart enters for a checkpoint's progress phase ("" for none: the run was done).
+// The phase a restart enters for a checkpoint's progress phase ("none", which names no phase, once the
+// run was done).
 std::string demSetupResumePhase(const std::string& progress_phase);
 
 // The grains fall from their lattice and settle under gravity until at rest or dem.settle_time.

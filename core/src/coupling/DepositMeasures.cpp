@@ -12,6 +12,11 @@ double topOf(const dem::DemParticles& p, std::size_t i) {
   const dem::BodyPose pose{&p.shape[i], p.position[i], p.orientation[i].toRotationMatrix()};
   return p.position[i].y() + dem::supportWorld(pose, Vec3::UnitY()).y();
 }
+double highestTop(const dem::DemParticles& p) {
+  double h = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) h = std::max(h, topOf(p, i));
+  return h;
+}
 double frontOf(const dem::DemParticles& p, std::size_t i) {
   const dem::BodyPose pose{&p.shape[i], p.position[i], p.orientation[i].toRotationMatrix()};
   return p.position[i].x() + dem::supportWorld(pose, Vec3::UnitX()).x();

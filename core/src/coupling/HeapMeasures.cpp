@@ -46,8 +46,7 @@ HeapMeasures measureHeap(const dem::DemParticles& p, double d, double slice) {
 }
 
 double bedSolidFraction(const dem::DemParticles& p, double width, double slice) {
-  double bed = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) bed = std::max(bed, topOf(p, i));
+  const double bed = highestTop(p);
   const double lo = 0.2 * bed, hi = 0.8 * bed;
   double vol = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)

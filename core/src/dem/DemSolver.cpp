@@ -404,13 +404,15 @@ void DemSolver::guard() const {
 }
 
 void DemSolver::updateRest() {
+  // One pass over the grains for both rules (meanKineticEnergy() is this total over the count).
+  const double ke = kineticEnergy();
+  const double mean = particles_.size() ? ke / particles_.size() : 0.0;
   bool quiet_against_peak = false;
   if (settings_.rest_peak_kinetic_energy_fraction > 0.0) {
-    const double ke = kineticEnergy();
     peak_kinetic_energy_ = std::max(peak_kinetic_energy_, ke);
     quiet_against_peak = ke < settings_.rest_peak_kinetic_energy_fraction * peak_kinetic_energy_;
   }
-  if (quiet_against_peak || meanKineticEnergy() < settings_.rest_kinetic_energy) {
+  if (quiet_against_peak || mean < settings_.rest_kinetic_energy) {
     if (rest_since_ < 0.0) rest_since_ = time_;
   } else {
     rest_since_ = -1.0;

@@ -40,6 +40,8 @@ DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& g
                                double slice, double bin);
 
 double topOf(const dem::DemParticles& p, std::size_t i);
+// The highest grain top (0 without grains): a bed's or a column's height above y = 0.
+double highestTop(const dem::DemParticles& p);
 double frontOf(const dem::DemParticles& p, std::size_t i);
 
 }  // namespace landslide::coupling
