@@ -1,6 +1,6 @@
 // Geometry where CGAL is the well-kept tool of the field, on the shapes the landslide uses: the mobilised
 // region (Polygon2, whose inside test and boundary distance call CGAL since the hand-written ones were
-// measured slower) against CGAL's Polygon_2 and edge distances called directly, and our own wall mesh
+// measured slower) against the elementary even-odd rule and segment distances, and our own wall mesh
 // box-tree query and closest points (the DEM's wall contacts, which stay ours: 5.8x faster per grain,
 // bench/CgalComparison.cpp) against CGAL's AABB tree and triangle distance.
 #include <gtest/gtest.h>
@@ -11,7 +11,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <list>
 #include <random>
 #include <set>
@@ -45,11 +47,28 @@ coupling::Polygon2 slideRegion() {
 
 }  // namespace
 
-TEST(CgalAgreement, RegionInsideTestAndBoundaryDistanceAgreeWithCgal) {
+// The reference for Polygon2 (which calls CGAL) is the elementary rule, written out here: a point is
+// inside when a ray from it crosses the ring an odd number of times, and its distance to the boundary
+// is the least distance to the ring's segments. Away from the boundary the two must agree exactly; the
+// area (Polygon2's own shoelace sum) against CGAL's.
+TEST(CgalAgreement, RegionOnCgalAgreesWithTheEvenOddRuleAndSegmentDistances) {
   const coupling::Polygon2 region = slideRegion();
-  CGAL::Polygon_2<K> poly;
-  for (const auto& p : region.vertices()) poly.push_back(K::Point_2(p.x, p.y));
-  ASSERT_TRUE(poly.is_simple());
+  const auto& v = region.vertices();
+  auto evenOdd = [&](double x, double y) {
+    bool in = false;
+    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
+      if ((v[i].y > y) != (v[j].y > y) && x < (v[j].x - v[i].x) * (y - v[i].y) / (v[j].y - v[i].y) + v[i].x) in = !in;
+    return in;
+  };
+  auto segmentDistance = [&](double x, double y) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+      const double ex = v[i].x - v[j].x, ey = v[i].y - v[j].y;
+      const double t = std::clamp(((x - v[j].x) * ex + (y - v[j].y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      best = std::min(best, std::hypot(x - v[j].x - t * ex, y - v[j].y - t * ey));
+    }
+    return best;
+  };
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> ux(region.xmin() - 1.0, region.xmax() + 1.0),
       uy(region.ymin() - 1.0, region.ymax() + 1.0);
@@ -57,21 +76,21 @@ TEST(CgalAgreement, RegionInsideTestAndBoundaryDistanceAgreeWithCgal) {
   double worst = 0.0;
   for (int k = 0; k < 20000; ++k) {
     const double x = ux(rng), y = uy(rng);
-    const K::Point_2 q(x, y);
-    double d2 = std::numeric_limits<double>::infinity();
-    for (auto e = poly.edges_begin(); e != poly.edges_end(); ++e) d2 = std::min(d2, CGAL::squared_distance(q, *e));
-    const double d = std::sqrt(d2);
+    const double d = segmentDistance(x, y);
     worst = std::max(worst, std::abs(region.distanceToBoundary(x, y) - d));
     if (d < 1e-9) continue;  // on the boundary: either answer
-    const bool cgal_inside = poly.bounded_side(q) == CGAL::ON_BOUNDED_SIDE;
-    inside += cgal_inside;
-    disagree += cgal_inside != region.contains(x, y);
+    const bool in = evenOdd(x, y);
+    inside += in;
+    disagree += in != region.contains(x, y);
   }
-  std::printf("region: %d of 20000 points inside, %d disagreements with CGAL, worst distance difference %.2g m\n",
-              inside, disagree, worst);
+  std::printf("region: %d of 20000 points inside, %d disagreements with the even-odd rule, worst distance "
+              "difference %.2g m\n", inside, disagree, worst);
   EXPECT_GT(inside, 2000);
   EXPECT_EQ(disagree, 0);
   EXPECT_LT(worst, 1e-12);
+  CGAL::Polygon_2<K> poly;
+  for (const auto& p : v) poly.push_back(K::Point_2(p.x, p.y));
+  ASSERT_TRUE(poly.is_simple());
   EXPECT_NEAR(region.area(), std::abs(CGAL::to_double(poly.area())), 1e-9 * region.area());
 }
 
