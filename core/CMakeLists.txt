@@ -18,6 +18,7 @@ add_library(landslide_core
   src/coupling/DepositMeasures.cpp
   src/coupling/GrainFill.cpp
   src/coupling/HeapMeasures.cpp
+  src/coupling/FailureLine.cpp
   src/coupling/MobilisedRegion.cpp
   src/coupling/ParticleCloud.cpp
   src/coupling/RunoutGround.cpp

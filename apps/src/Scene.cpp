@@ -152,9 +152,16 @@ std::optional<SceneValue> convert(const KeySpec& k, const Located& at, std::vect
           return fail("has a point that is not [x, y] with finite numbers");
         line.emplace_back(x, y);
       }
-      for (std::size_t i = 1; i < line.size(); ++i)
-        if (!(line[i].first > line[i - 1].first))
-          return fail("is not left to right: x must increase strictly (point " + std::to_string(i + 1) + ")");
+      // Left to right; a vertical face (a cliff, a column's side) is two points with the same x.
+      for (std::size_t i = 1; i < line.size(); ++i) {
+        if (line[i].first < line[i - 1].first)
+          return fail("is not left to right: x must not decrease (point " + std::to_string(i + 1) + ")");
+        if (line[i].first == line[i - 1].first && line[i].second == line[i - 1].second)
+          return fail("repeats point " + std::to_string(i) + " as point " + std::to_string(i + 1));
+        if (i >= 2 && line[i].first == line[i - 1].first && line[i - 1].first == line[i - 2].first)
+          return fail("has three points on one vertical (points " + std::to_string(i - 1) + " to " +
+                      std::to_string(i + 1) + "); a vertical face is two points with the same x");
+      }
       return SceneValue{line};
     }
   }
@@ -403,6 +410,9 @@ SolverSettings Scene::solverSettings() const {
   s.geometry.surface = std::get<Polyline>(value("geometry.surface"));
   s.geometry.base = number("geometry.base");
   s.geometry.width = number("geometry.width");
+  s.discretisation.end_walls = str("geometry.end_walls") == "no_slip" ? ParticleKind::FixedWall : ParticleKind::RollerWall;
+  s.discretisation.base_wall = str("geometry.base_wall") == "roller" ? ParticleKind::RollerWall : ParticleKind::FixedWall;
+  s.discretisation.wall_height = number("geometry.wall_height");
   s.constitutive_model = str("material.model");
   auto& m = s.material;
   m.density = number("material.density");
@@ -433,8 +443,14 @@ SolverSettings Scene::solverSettings() const {
   s.loading.equilibrium_window = number("loading.equilibrium_window");
   s.loading.gravity_min_time = number("loading.gravity_min_time");
   s.loading.gravity_max_time = number("loading.gravity_max_time");
+  s.loading.geostatic_initial_stress = str("loading.initial_stress") == "geostatic";
+  // Jaky's k0 = 1 - sin(phi) unless the scene gives one.
+  const double k0 = number("loading.k0");
+  s.loading.k0 = k0 > 0.0 ? k0 : 1.0 - std::sin(m.friction_angle * M_PI / 180.0);
   s.time.end = number("time.end");
   s.time.cfl = number("time.cfl");
+  s.time.rest_speed = number("time.rest_speed");
+  s.time.rest_window = number("time.rest_window");
   s.time.output_interval = number("output.interval");
   s.time.history_interval = number("output.history_interval");
   s.failure.displacement_threshold = number("failure.displacement_threshold");

@@ -12,6 +12,8 @@
 #include "ProgressReporter.hpp"
 #include "RunAnalysis.hpp"
 #include "RunRecorder.hpp"
+#include "landslide/coupling/DepositMeasures.hpp"
+#include "landslide/coupling/HeapMeasures.hpp"
 #include "landslide/sph/SphSolver.hpp"
 #include "landslide/io/Checkpoint.hpp"
 #include "landslide/io/DemCheckpoint.hpp"
@@ -42,6 +44,39 @@ nlohmann::json failureJson(const SphSolver& solver) {
           {"decided_by", d.reason},
           {"displacement_threshold", solver.settings().failure.displacement_threshold},
           {"slope_height_m", solver.settings().failure.slope_height}};
+}
+
+// A dynamic run (a column collapse, a released slope): the soil mass's extent from the back wall
+// (x of the surface's first point) and its height above the base, at the start and now, by the same
+// deposit-front rule as the DEM's (core/coupling), each particle spanning its spacing.
+nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
+  const ParticleSet& p = solver.particles();
+  const SolverSettings& st = solver.settings();
+  const double dx = st.discretisation.spacing;
+  const double x0 = st.geometry.xMin(), base = st.geometry.base;
+  auto extent = [&](const std::vector<Vec3>& x) {
+    std::vector<std::pair<double, double>> spans(p.soilCount());
+    double top = base;
+    for (std::size_t a = 0; a < p.soilCount(); ++a) {
+      spans[a] = {x[a].x() - 0.5 * dx, x[a].x() + 0.5 * dx};
+      top = std::max(top, x[a].y() + 0.5 * dx);
+    }
+    const coupling::DepositFront f = coupling::depositFront(std::move(spans), 2.0 * dx);
+    return std::tuple{f.x - x0, top - base, f.detached};
+  };
+  const auto [L0, H0, detached0] = extent(p.initial_position);
+  const auto [L, H, detached] = extent(p.position);
+  (void)detached0;  // the initial column is one mass
+  const double a = L0 > 0 ? H0 / L0 : 0.0;
+  auto orNull = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  return {{"runout", {{"initial_length_m", L0}, {"final_length_m", L}, {"normalised", L0 > 0 ? (L - L0) / L0 : 0.0}}},
+          {"deposit",
+           {{"final_height_m", H}, {"initial_height_m", H0}, {"aspect_ratio", a}, {"detached_particles", detached}}},
+          {"references",
+           {{"lube_2005_normalised_runout", coupling::lubeRunout(a)},
+            {"lajeunesse_2005_normalised_runout", orNull(coupling::lajeunesseRunout(a))},
+            {"nguyen_runout_ratio", orNull(coupling::nguyenRunoutRatio(a))},
+            {"nguyen_height_ratio", orNull(coupling::nguyenHeightRatio(a))}}}};
 }
 
 }  // namespace
@@ -154,6 +189,11 @@ RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& set
   else summary["equilibrium_time_s"] = nullptr;
   if (fs::exists(dir / "checkpoint_gravity.h5")) summary["gravity_checkpoint"] = (dir / "checkpoint_gravity.h5").string();
   if (settings.loading.mode == LoadingMode::TwoStage) summary["failure"] = failureJson(solver);
+  if (settings.loading.mode == LoadingMode::Dynamic) {
+    summary.update(dynamicRunoutJson(solver));
+    summary["rest"] = {{"reached", solver.equilibriumTime().has_value()},
+                       {"time_s", solver.equilibriumTime() ? nlohmann::json(*solver.equilibriumTime()) : nlohmann::json(nullptr)}};
+  }
   if (!out.ok) summary["error"] = out.error;
   // The coupling step: a failed slope gets its slip surface and mobilised mass right away.
   if (out.ok && summary.contains("failure") && summary["failure"]["detected"].get<bool>() &&

@@ -34,8 +34,15 @@ std::vector<KeySpec> buildKeys() {
               "2: plane strain; 3: a slice of thickness geometry.width, periodic in z"};
   k.push_back(dim);
   k.push_back({"geometry.surface", ValueType::Polyline, "[[0, 10], [15, 10], [35, 0], [50, 0]]", {}, {}, true, true,
-               {}, "m", "ground-surface polyline [[x, y], ...], x strictly increasing, every y above geometry.base"});
-  k.push_back(number("geometry.base", "0", std::nullopt, std::nullopt, "m", "elevation of the fixed (no-slip) base"));
+               {}, "m", "ground-surface polyline [[x, y], ...] left to right (x never decreasing; a vertical face is two "
+               "points with the same x), every y at or above geometry.base"});
+  k.push_back(number("geometry.base", "0", std::nullopt, std::nullopt, "m", "elevation of the fixed base"));
+  k.push_back(choice("geometry.base_wall", "no_slip", {"no_slip", "roller"},
+                     "the base: no_slip (fixed) or roller (free slip along it)"));
+  k.push_back(choice("geometry.end_walls", "roller", {"roller", "no_slip"},
+                     "both end walls: roller (free slip, no normal motion) or no_slip (fixed)"));
+  k.push_back(number("geometry.wall_height", "0", 0.0, std::nullopt, "m",
+                     "height of both end walls above the base (a tank); 0: the surface at that end plus two spacings"));
   k.push_back(positive("geometry.width", "3.0", "m",
                        "thickness of the periodic slice (dimension 3); at least twice the neighbour search radius"));
 
@@ -84,7 +91,15 @@ std::vector<KeySpec> buildKeys() {
   k.push_back(number("loading.gravity_min_time", "0.2", 0.0, std::nullopt, "s", "shortest stage 1"));
   k.push_back(positive("loading.gravity_max_time", "3.0", "s", "longest stage 1"));
 
+  k.push_back(choice("loading.initial_stress", "none", {"none", "geostatic"},
+                     "loading.mode dynamic: the soil starts stress-free (none) or in the at-rest state "
+                     "sigma_yy = -rho g (surface - y), sigma_xx = sigma_zz = k0 sigma_yy (geostatic)"));
+  k.push_back(number("loading.k0", "0", 0.0, 2.0, "", "at-rest earth pressure coefficient; 0: Jaky's 1 - sin(phi)"));
   k.push_back(positive("time.end", "10.0", "s", "end time (safety limit of the failure stage)"));
+  k.push_back(number("time.rest_speed", "0", 0.0, std::nullopt, "m/s",
+                     "loading.mode dynamic: the run ends once the mass-weighted mean speed, having exceeded this, "
+                     "stays below it for time.rest_window; 0: run to time.end"));
+  k.push_back(positive("time.rest_window", "0.1", "s", "... for this long"));
   k.push_back(number("time.cfl", "0.2", 0.0, 1.0, "", "CFL factor: dt = cfl h / (c_p + v_max)", false, true));
   k.push_back(positive("output.interval", "0.25", "s", "simulated time between VTU snapshots"));
   k.push_back(choice("output.vtu_encoding", "inline_base64", {"inline_base64", "appended_raw"},
@@ -254,7 +269,7 @@ std::string describeAllowed(const KeySpec& k) {
   switch (k.type) {
     case ValueType::Boolean: return "true or false";
     case ValueType::String: return "a string";
-    case ValueType::Polyline: return "a list of at least two [x, y] points with strictly increasing x";
+    case ValueType::Polyline: return "a list of at least two [x, y] points, left to right (x never decreasing, a vertical face as two points with one x)";
     default: break;
   }
   std::string what = k.type == ValueType::Integer ? "an integer" : "a finite number";

@@ -13,6 +13,7 @@ add_executable(cli_tests
   StrengthSearchTest.cpp
   SceneDocsTest.cpp
   SceneFuzzTest.cpp
+  SphColumnCollapseTest.cpp
 )
 target_compile_definitions(cli_tests PRIVATE
   LANDSLIDE_EXE="$<TARGET_FILE:landslide>"

@@ -9,6 +9,7 @@ add_executable(validation_tests
   StateGuardTest.cpp
   TensileInstabilityTest.cpp
   SliceCriticalCohesionTest.cpp
+  ColumnCollapseTest.cpp
 )
 target_link_libraries(validation_tests PRIVATE Landslide::core GTest::gtest_main)
 gtest_discover_tests(validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation)

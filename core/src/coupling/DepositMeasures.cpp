@@ -23,21 +23,28 @@ double frontOf(const dem::DemParticles& p, std::size_t i) {
 }
 
 DepositFront depositFront(const dem::DemParticles& p, double gap) {
-  std::vector<std::size_t> order(p.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.position[a].x() < p.position[b].x(); });
-  DepositFront f;
-  if (order.empty()) return f;
-  // From the median grain forward: grains left behind upslope do not cut the mass short.
-  std::size_t k = order.size() / 2;
-  f.x = frontOf(p, order[k]);
-  for (++k; k < order.size(); ++k) {
-    const std::size_t i = order[k];
-    const double back = 2.0 * p.position[i].x() - frontOf(p, i);
-    if (back > f.x + gap) break;
-    f.x = std::max(f.x, frontOf(p, i));
+  std::vector<std::pair<double, double>> spans(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double front = frontOf(p, i);
+    spans[i] = {2.0 * p.position[i].x() - front, front};
   }
-  f.detached = order.size() - k;
+  return depositFront(std::move(spans), gap);
+}
+
+DepositFront depositFront(std::vector<std::pair<double, double>> spans, double gap) {
+  // By centre, so that the order (and the result) is the one the grains' positions give.
+  std::sort(spans.begin(), spans.end(),
+            [](const auto& a, const auto& b) { return a.first + a.second < b.first + b.second; });
+  DepositFront f;
+  if (spans.empty()) return f;
+  // From the median body forward: bodies left behind upslope do not cut the mass short.
+  std::size_t k = spans.size() / 2;
+  f.x = spans[k].second;
+  for (++k; k < spans.size(); ++k) {
+    if (spans[k].first > f.x + gap) break;
+    f.x = std::max(f.x, spans[k].second);
+  }
+  f.detached = spans.size() - k;
   return f;
 }
 

@@ -62,4 +62,14 @@ std::optional<double> lajeunesseRunout(double a) {
   return std::nullopt;
 }
 
+std::optional<double> nguyenRunoutRatio(double a) {
+  if (!(a > 0.65)) return std::nullopt;
+  return 4.30 * std::pow(a, 0.72);
+}
+
+std::optional<double> nguyenHeightRatio(double a) {
+  if (!(a > 0.65)) return std::nullopt;
+  return 1.42 * std::pow(a, 2.0 / 3.0);
+}
+
 }  // namespace landslide::coupling

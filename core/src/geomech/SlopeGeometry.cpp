@@ -12,6 +12,7 @@ double SlopeGeometry::surfaceHeight(double x) const {
     const auto [x1, y1] = surface[i];
     if (x <= x1) {
       const auto [x0, y0] = surface[i - 1];
+      if (!(x1 > x0)) return y0;  // a vertical face: only reached at its own x
       return y0 + (y1 - y0) * (x - x0) / (x1 - x0);
     }
   }
@@ -32,6 +33,18 @@ double SlopeGeometry::area() const {
     a += (x1 - x0) * (0.5 * (y0 + y1) - base);
   }
   return a;
+}
+
+WallPlanes wallPlanes(const SlopeGeometry& g, const Discretisation& d) {
+  const double dx = d.spacing;
+  const int nx = static_cast<int>(std::floor((g.xMax() - g.xMin()) / dx + 1e-9));
+  WallPlanes w;
+  w.left = g.xMin();
+  w.right = g.xMin() + nx * dx;  // the lattice's right edge
+  w.base = g.base;
+  w.left_top = d.wall_height > 0.0 ? g.base + d.wall_height : g.surfaceHeight(g.xMin()) + 2.0 * dx;
+  w.right_top = d.wall_height > 0.0 ? g.base + d.wall_height : g.surfaceHeight(g.xMax()) + 2.0 * dx;
+  return w;
 }
 
 namespace {
@@ -56,19 +69,24 @@ void forEachSite(const SlopeGeometry& g, const Discretisation& d, int dimension,
     }
   }
   // Walls, after all soil. Base layers extend under the end walls to close the corners.
-  const double right = x0 + nx * dx;  // the lattice's right edge
+  const WallPlanes planes = wallPlanes(g, d);
+  const double right = planes.right;
   for (int k = 0; k < nz; ++k) {
     const double z = dimension == 3 ? (k + 0.5) * dx : 0.0;
+    const bool roller_base = d.base_wall == ParticleKind::RollerWall;
     for (int j = 1; j <= nl; ++j)
       for (int i = -nl; i < nx + nl; ++i)
-        emit(ParticleKind::FixedWall, Vec3(x0 + (i + 0.5) * dx, g.base - (j - 0.5) * dx, z), Vec3::Zero());
-    const double top_left = g.surfaceHeight(x0) + 2.0 * dx;
-    const double top_right = g.surfaceHeight(x1) + 2.0 * dx;
+        emit(d.base_wall, Vec3(x0 + (i + 0.5) * dx, g.base - (j - 0.5) * dx, z),
+             roller_base ? Vec3(0, -1, 0) : Vec3::Zero());
+    const double top_left = planes.left_top, top_right = planes.right_top;
+    const bool roller_ends = d.end_walls == ParticleKind::RollerWall;
     for (int i = 1; i <= nl; ++i) {
       for (int j = 0; g.base + (j + 0.5) * dx < top_left; ++j)
-        emit(ParticleKind::RollerWall, Vec3(x0 - (i - 0.5) * dx, g.base + (j + 0.5) * dx, z), Vec3(-1, 0, 0));
+        emit(d.end_walls, Vec3(x0 - (i - 0.5) * dx, g.base + (j + 0.5) * dx, z),
+             roller_ends ? Vec3(-1, 0, 0) : Vec3::Zero());
       for (int j = 0; g.base + (j + 0.5) * dx < top_right; ++j)
-        emit(ParticleKind::RollerWall, Vec3(right + (i - 0.5) * dx, g.base + (j + 0.5) * dx, z), Vec3(1, 0, 0));
+        emit(d.end_walls, Vec3(right + (i - 0.5) * dx, g.base + (j + 0.5) * dx, z),
+             roller_ends ? Vec3(1, 0, 0) : Vec3::Zero());
     }
   }
 }

@@ -27,9 +27,17 @@ SphSolver::SphSolver(const SolverSettings& settings)
   model_ = makeConstitutiveModel(settings_.constitutive_model, settings_.material);
   equations_ = std::make_unique<SphEquations>(*kernel_, domain_, settings_.sph, d.spacing,
                                               settings_.material.pWaveSpeed());
-  walls_ = std::make_unique<WallBoundary>(*kernel_, domain_);
+  walls_ = std::make_unique<WallBoundary>(*kernel_, domain_, wallPlanes(settings_.geometry, d));
   neighbours_ = std::make_unique<NeighbourList>(domain_, kernel_->supportRadius(), settings_.neighbour_skin * h);
   stage_reference_ = particles_.position;
+  if (settings_.loading.mode == LoadingMode::Dynamic && settings_.loading.geostatic_initial_stress) {
+    const double rho_g = settings_.material.density * settings_.loading.gravity;
+    for (std::size_t a = 0; a < particles_.soilCount(); ++a) {
+      const Vec3& x = particles_.position[a];
+      const double syy = -rho_g * std::max(0.0, settings_.geometry.surfaceHeight(x.x()) - x.y());
+      particles_.stress[a] = Vec3(settings_.loading.k0 * syy, syy, settings_.loading.k0 * syy).asDiagonal();
+    }
+  }
   // The first stage holds from construction, so stepping a solver without run() is already consistent.
   stage_ = settings_.loading.mode == LoadingMode::Dynamic ? Stage::Dynamic : Stage::Gravity;
   model_->setCohesion(stage_ == Stage::Gravity ? settings_.loading.gravity_cohesion : settings_.material.cohesion);
@@ -88,6 +96,7 @@ void SphSolver::step() {
   walls_->extrapolateVelocity(particles_, *neighbours_);
   equations_->computeStrainRates(particles_, *neighbours_);
   drift(dt);
+  walls_->keepInside(particles_);
   updateStress(dt);
   time_ += dt;
   ++steps_;
@@ -173,19 +182,32 @@ void SphSolver::beginStage(Stage s, SolverObserver& observer) {
 
 bool SphSolver::stageFinished(const HistoryRecord& r) {
   const auto& L = settings_.loading;
-  if (stage_ == Stage::Gravity) {
-    const double elapsed = time_ - stage_start_;
-    if (r.mean_speed < L.equilibrium_speed) {
+  // The quiet clock: since when the mean speed has stayed below `speed`.
+  auto quietFor = [&](double speed) {
+    if (r.mean_speed < speed) {
       if (quiet_since_ < 0.0) quiet_since_ = time_;
     } else {
       quiet_since_ = -1.0;
     }
-    const bool quiet = quiet_since_ >= 0.0 && time_ - quiet_since_ >= L.equilibrium_window;
+    return quiet_since_ >= 0.0 ? time_ - quiet_since_ : -1.0;
+  };
+  if (stage_ == Stage::Gravity) {
+    const double elapsed = time_ - stage_start_;
+    const bool quiet = quietFor(L.equilibrium_speed) >= L.equilibrium_window;
     if (elapsed >= L.gravity_min_time && quiet) {
       equilibrium_time_ = time_;
       return true;
     }
     return elapsed >= L.gravity_max_time;
+  }
+  if (stage_ == Stage::Dynamic && settings_.time.rest_speed > 0.0) {
+    // A body released from rest moves within a few steps, so the quiet clock restarts long before the
+    // window has passed; what stays quiet for a whole window has come to rest (or never moved).
+    if (quietFor(settings_.time.rest_speed) >= settings_.time.rest_window) {
+      equilibrium_time_ = time_;
+      return true;
+    }
+    return false;
   }
   if (stage_ == Stage::Failure) {
     detector_.sample(time_, r.mean_speed, r.stage_displacement);

@@ -1,5 +1,7 @@
 #include "landslide/sph/WallBoundary.hpp"
 
+#include <algorithm>
+
 #include "landslide/ParallelFor.hpp"
 
 namespace landslide {
@@ -65,6 +67,21 @@ void WallBoundary::extrapolateVelocity(ParticleSet& p, const NeighbourList& neig
       p.velocity[w] = -v;
     }
   });
+}
+
+std::size_t WallBoundary::keepInside(ParticleSet& p) const {
+  std::size_t put_back = 0;
+  const WallPlanes& w = planes_;
+  for (std::size_t a = 0; a < p.soilCount(); ++a) {
+    Vec3& x = p.position[a];
+    Vec3& v = p.velocity[a];
+    bool moved = false;
+    if (x.y() < w.base) x.y() = w.base, v.y() = std::max(v.y(), 0.0), moved = true;
+    if (x.x() < w.left && x.y() < w.left_top) x.x() = w.left, v.x() = std::max(v.x(), 0.0), moved = true;
+    if (x.x() > w.right && x.y() < w.right_top) x.x() = w.right, v.x() = std::min(v.x(), 0.0), moved = true;
+    put_back += moved ? 1 : 0;
+  }
+  return put_back;
 }
 
 }  // namespace landslide

@@ -17,6 +17,8 @@ struct DepositFront {
   std::size_t detached = 0;
 };
 DepositFront depositFront(const dem::DemParticles& p, double gap);
+// The same rule on bodies given by their x extents [back, front] (SPH particles: centre -+ dx/2).
+DepositFront depositFront(std::vector<std::pair<double, double>> spans, double gap);
 
 struct DepositProfile {
   double x0 = 0.0, bin = 1.0;

@@ -32,5 +32,9 @@ double bedSolidFraction(const dem::DemParticles& p, double width, double slice);
 // al. (2005): 1.2 a (a < 1.8), 1.9 a^(2/3) (a > 2.8), transitional between (empty there).
 double lubeRunout(double a);
 std::optional<double> lajeunesseRunout(double a);
+// The aluminium-rod laws of Nguyen, Bui et al. for a > 0.65 (empty below), as quoted in issue 15:
+// d/d0 = 4.30 a^0.72 (run-out ratio) and h0/h_inf = 1.42 a^(2/3) (initial over final height).
+std::optional<double> nguyenRunoutRatio(double a);
+std::optional<double> nguyenHeightRatio(double a);
 
 }  // namespace landslide::coupling

@@ -41,6 +41,10 @@ struct LoadingSettings {
   double equilibrium_window = 0.1;    // ... for this long (s)
   double gravity_min_time = 0.2;      // s
   double gravity_max_time = 3.0;      // s, stage 1 ends here even if not at equilibrium
+  // Dynamic loading: the soil starts stress-free (false) or in the at-rest state a gate or a retaining
+  // wall held it in (true): sigma_yy = -rho g (surface - y), sigma_xx = sigma_zz = k0 sigma_yy.
+  bool geostatic_initial_stress = false;
+  double k0 = 0.5;
 };
 
 struct TimeSettings {
@@ -48,6 +52,10 @@ struct TimeSettings {
   double cfl = 0.2;                // dt = cfl h / (c_p + v_max)
   double output_interval = 0.25;   // s between snapshots
   double history_interval = 0.01;  // s between history samples
+  // Dynamic loading: the run ends at rest, once the mass-weighted mean speed stays below rest_speed
+  // for rest_window (0: run to `end`).
+  double rest_speed = 0.0;   // m/s
+  double rest_window = 0.1;  // s
 };
 
 struct SolverSettings {
@@ -102,7 +110,8 @@ class SphSolver {
  public:
   explicit SphSolver(const SolverSettings& settings);
 
-  // Runs to the end time, the failure decision, or (Gravity mode) equilibrium. After restore() it
+  // Runs to the end time, the failure decision, (Gravity mode) equilibrium or (Dynamic mode, with a
+  // rest speed) rest. After restore() it
   // continues from the restored state.
   void run(SolverObserver& observer);
 
@@ -124,6 +133,7 @@ class SphSolver {
   double smoothingLength() const { return kernel_->smoothingLength(); }
   double dampingCoefficient() const;  // eta of eq. 18 in the current stage (0 if undamped)
   const FailureDetector& failureDetector() const { return detector_; }
+  // When stage 1 reached equilibrium, or a dynamic run came to rest.
   std::optional<double> equilibriumTime() const { return equilibrium_time_; }
   double wallSeconds() const { return wall_seconds_; }
   HistoryRecord measure() const;

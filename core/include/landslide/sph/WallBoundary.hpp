@@ -3,6 +3,7 @@
 // the soil around them (Adami, Hu & Adams 2012), so the wall neither sucks nor repels.
 // Fixed walls mirror the velocity (no slip); roller walls mirror only its normal part (free slip).
 #include "landslide/Domain.hpp"
+#include "landslide/geomech/SlopeGeometry.hpp"
 #include "landslide/sph/NeighbourList.hpp"
 #include "landslide/sph/ParticleSet.hpp"
 #include "landslide/sph/SmoothingKernel.hpp"
@@ -11,11 +12,18 @@ namespace landslide {
 
 class WallBoundary {
  public:
-  WallBoundary(const SmoothingKernel& kernel, const Domain& domain) : kernel_(kernel), domain_(domain) {}
+  WallBoundary(const SmoothingKernel& kernel, const Domain& domain, const WallPlanes& planes)
+      : kernel_(kernel), domain_(domain), planes_(planes) {}
   // Wall stress from the soil stress plus the weight of soil between (Adami et al. 2012, eq. 27).
   void extrapolateStress(ParticleSet& p, const NeighbourList& neighbours, const Vec3& gravity) const;
   // Wall velocity mirrored from the soil velocity (whole for no slip, normal part for rollers).
   void extrapolateVelocity(ParticleSet& p, const NeighbourList& neighbours) const;
+  // The dummy particles push back only through the pressure they are given, which a fast, thin,
+  // stress-free sheet of soil (a c = 0 front hitting a wall) does not build up: such a particle would
+  // pass through the wall, most easily at a corner. A soil particle that crossed a wall plane within the
+  // wall's height is put back on the plane and its velocity into the wall removed (a perfectly
+  // inelastic wall), so the soil stays in at any speed. Returns how many were put back.
+  std::size_t keepInside(ParticleSet& p) const;
 
  private:
   // Kernel-weighted sums over the soil neighbours of every wall particle.
@@ -24,6 +32,7 @@ class WallBoundary {
 
   const SmoothingKernel& kernel_;
   Domain domain_;
+  WallPlanes planes_;
 };
 
 }  // namespace landslide
