@@ -26,6 +26,7 @@ add_library(landslide_app STATIC
   src/pipeline/DemRunoutPhase.cpp
   src/pipeline/DemSetupPhases.cpp
   src/pipeline/DepositPhase.cpp
+  src/pipeline/SphDepositPhase.cpp
   src/pipeline/LandslidePipeline.cpp
   src/pipeline/PhaseRunner.cpp
   src/pipeline/SphFailurePhase.cpp

@@ -80,7 +80,7 @@ int runCommand(const RunOptions& o) {
       std::cerr << "landslide: run-out (L - L0)/L0 = " << summary["runout"]["normalised"].get<double>()
                 << " at aspect ratio " << summary["deposit"]["aspect_ratio"].get<double>() << " (Lube et al. 2005: "
                 << summary["references"]["lube_2005_normalised_runout"].get<double>() << ")\n";
-    if (summary.contains("transition"))
+    if (summary.contains("transition") && summary["transition"].contains("grains"))
       std::cerr << "landslide: transition: " << summary["transition"]["grains"] << " grains, solid fraction "
                 << summary["transition"]["solid_fraction"].get<double>() << ", DEM/SPH mass "
                 << summary["transition"]["mass_ratio"].get<double>() << "\n";
@@ -101,10 +101,12 @@ int runCommand(const RunOptions& o) {
             << "  restart:  landslide run --restart " << (dir / "checkpoint.h5").string() << " --out DIR2\n"
             << "  open in ParaView:  paraview "
             << (dir / (summary.value("solver", "sph") == "dem" ? "dem.pvd" : "sph.pvd")).string() << "\n";
-  if (summary.contains("outputs"))
+  if (summary.contains("outputs") && summary["outputs"].contains("figure"))
     std::cout << "  deposit:  " << (dir / "analysis" / "deposit.json").string() << "\n"
               << "  picture (the paper's Figure 6):  " << (dir / "landslide.png").string() << "\n"
               << "  the whole run in ParaView:  paraview --script=" << (dir / "landslide.py").string() << "\n";
+  else if (summary.contains("outputs"))
+    std::cout << "  deposit:  " << (dir / "analysis" / "deposit.json").string() << "\n";
   return kExitOk;
 }
 

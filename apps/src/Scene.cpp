@@ -315,10 +315,11 @@ Scene Scene::parse(const std::string& yaml_text, const std::string& origin,
                      std::to_string(scene.number("transition.slice_thickness")) +
                      " is thinner than two of the largest grains; allowed: 0 (automatic) or a number >= " +
                      std::to_string(2.0 * scene.number("transition.major_axis_max")));
-  if (std::get<std::string>(scene.value("runout.method")) == "dem" &&
-      std::get<std::string>(scene.value("loading.mode")) != "two_stage")
-    errors.push_back(where("runout.method") + ": runout.method = dem needs the failure decision of loading.mode = "
-                     "two_stage, not '" + std::get<std::string>(scene.value("loading.mode")) +
+  const std::string runout_method = std::get<std::string>(scene.value("runout.method"));
+  if (runout_method != "none" && std::get<std::string>(scene.value("loading.mode")) != "two_stage")
+    errors.push_back(where("runout.method") + ": runout.method = " + runout_method +
+                     " needs the failure decision of loading.mode = two_stage, not '" +
+                     std::get<std::string>(scene.value("loading.mode")) +
                      "'; allowed: runout.method = none, or loading.mode = two_stage");
   appendDemProblems(scene, where, errors);
   if (scene.number("output.history_interval") > scene.number("failure.window"))
@@ -410,6 +411,14 @@ SolverSettings Scene::solverSettings() const {
   s.geometry.surface = std::get<Polyline>(value("geometry.surface"));
   s.geometry.base = number("geometry.base");
   s.geometry.width = number("geometry.width");
+  // An SPH run-out needs room beyond the toe: a surface that ends on the base gets the run-out floor
+  // (transition.floor_length, 0: three slope heights) added to it, as the DEM run-out's ground has.
+  if (str("runout.method") == "sph" && s.geometry.surface.size() >= 2 &&
+      std::abs(s.geometry.surface.back().second - s.geometry.base) < 1e-12) {
+    const double floor = number("transition.floor_length") > 0.0 ? number("transition.floor_length")
+                                                                   : 3.0 * s.geometry.slopeHeight();
+    s.geometry.surface.back().first += floor;
+  }
   s.discretisation.end_walls = str("geometry.end_walls") == "no_slip" ? ParticleKind::FixedWall : ParticleKind::RollerWall;
   s.discretisation.base_wall = str("geometry.base_wall") == "roller" ? ParticleKind::RollerWall : ParticleKind::FixedWall;
   s.discretisation.wall_height = number("geometry.wall_height");

@@ -79,6 +79,18 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
             {"nguyen_height_ratio", orNull(coupling::nguyenHeightRatio(a))}}}};
 }
 
+// The filters on the run so far (DIR/analysis): the summary's slip surface and mobilised mass.
+nlohmann::json analyse(const fs::path& dir) {
+  try {
+    const auto a = analyzeRun(dir, dir / "analysis");
+    return {{"slip_surface", a["slip_surface"]},
+            {"mobilised_volume_m3", a["mobilised_volume_m3"]},
+            {"analysis", (dir / "analysis" / "analysis.json").string()}};
+  } catch (const std::exception& e) {
+    return {{"analysis_error", e.what()}};
+  }
+}
+
 }  // namespace
 
 std::string checkOutputDirectory(const fs::path& dir, bool force) {
@@ -119,7 +131,7 @@ RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::s
   if (isDemScene(in.scene))
     throw io::CheckpointError(checkpoint + ": an SPH checkpoint, but the scene (with --set) is solver: dem");
   if (in.pipeline && !(std::get<std::string>(in.scene.value("solver")) == "sph" &&
-                       std::get<std::string>(in.scene.value("runout.method")) == "dem"))
+                       std::get<std::string>(in.scene.value("runout.method")) == "dem"))  // DEM phases only
     throw io::CheckpointError(checkpoint + ": a landslide checkpoint in its phase '" + in.pipeline->phase +
                               "', but the scene (with --set) is no longer a landslide (runout.method: dem)");
   return in;
@@ -149,8 +161,25 @@ RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& set
 
   RunOutcome out;
   out.ok = true;
+  // runout.method sph: a failed slope's run goes on with the residual cohesion until the mass is at rest.
+  const bool sph_runout = std::get<std::string>(scene.value("runout.method")) == "sph";
+  std::optional<nlohmann::json> failure_analysis;
   try {
     solver.run(recorder);
+    const FailureDecision& d = solver.failureDetector().decision();
+    if (sph_runout && d.decided && d.failed) {
+      // The hand-over sees the slope at the decision, as the DEM run-out's transition does; the
+      // snapshot at the decision is the last on disk, so the analysis runs now.
+      out.sph_particles = std::make_shared<const ParticleSet>(solver.particles());
+      out.end_time = solver.time();
+      if (std::get<bool>(scene.value("output.analyze_failure"))) failure_analysis = analyse(dir);
+      solver.continueAsRunout(scene.number("runout.residual_cohesion"), scene.number("runout.max_time"),
+                              scene.number("runout.rest_speed"), scene.number("time.rest_window"));
+      solver.run(recorder);
+      out.runout_particles = std::make_shared<const ParticleSet>(solver.particles());
+      out.runout_end_time = solver.time();
+      out.runout_at_rest = solver.restTime().has_value();
+    }
   } catch (const NumericalFailure& e) {
     out.ok = false;
     out.error = e.what();
@@ -191,28 +220,23 @@ RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& set
   if (settings.loading.mode == LoadingMode::TwoStage) summary["failure"] = failureJson(solver);
   if (settings.loading.mode == LoadingMode::Dynamic) {
     summary.update(dynamicRunoutJson(solver));
-    summary["rest"] = {{"reached", solver.equilibriumTime().has_value()},
-                       {"time_s", solver.equilibriumTime() ? nlohmann::json(*solver.equilibriumTime()) : nlohmann::json(nullptr)}};
+    summary["rest"] = {{"reached", solver.restTime().has_value()},
+                       {"time_s", solver.restTime() ? nlohmann::json(*solver.restTime()) : nlohmann::json(nullptr)}};
   }
   if (!out.ok) summary["error"] = out.error;
   // The coupling step: a failed slope gets its slip surface and mobilised mass right away.
-  if (out.ok && summary.contains("failure") && summary["failure"]["detected"].get<bool>() &&
-      std::get<bool>(scene.value("output.analyze_failure"))) {
-    try {
-      const auto a = analyzeRun(dir, dir / "analysis");
-      summary["slip_surface"] = a["slip_surface"];
-      summary["mobilised_volume_m3"] = a["mobilised_volume_m3"];
-      summary["analysis"] = (dir / "analysis" / "analysis.json").string();
-    } catch (const std::exception& e) {
-      summary["analysis_error"] = e.what();
-    }
-  }
+  if (!failure_analysis && out.ok && summary.contains("failure") && summary["failure"]["detected"].get<bool>() &&
+      std::get<bool>(scene.value("output.analyze_failure")))
+    failure_analysis = analyse(dir);
+  if (failure_analysis) summary.update(*failure_analysis);
   writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
   out.summary = std::move(summary);
-  out.sph_particles = std::make_shared<const ParticleSet>(solver.particles());
+  if (!out.sph_particles) {
+    out.sph_particles = std::make_shared<const ParticleSet>(solver.particles());
+    out.end_time = solver.time();
+  }
   out.smoothing_length = solver.smoothingLength();
   out.spacing = settings.discretisation.spacing;
-  out.end_time = solver.time();
   return out;
 }
 

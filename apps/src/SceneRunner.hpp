@@ -30,8 +30,13 @@ struct RunOutcome {
   std::string error;
   nlohmann::json summary;     // as written to DIR/summary.json
   // The SPH state at the end of the run, handed in process to the next phase of a pipeline.
+  // With runout.method sph, the state at the failure decision (end_time) and, apart, at the end of
+  // the run-out.
   std::shared_ptr<const ParticleSet> sph_particles;
   double smoothing_length = 0.0, spacing = 0.0, end_time = 0.0;
+  std::shared_ptr<const ParticleSet> runout_particles;  // runout.method sph only
+  double runout_end_time = 0.0;
+  bool runout_at_rest = false;
 };
 
 // `dir` must have been checked (checkOutputDirectory); it is created. Throws std::invalid_argument when

@@ -127,10 +127,16 @@ std::vector<KeySpec> buildKeys() {
   k.push_back(boolean("failure.stop_on_decision", "true", "stop the run once failed/stable is decided"));
 
   // The landslide: SPH failure -> transition -> DEM run-out -> deposit (solver: sph, runout.method: dem).
-  k.push_back(choice("runout.method", "none", {"none", "dem"},
+  k.push_back(choice("runout.method", "none", {"none", "dem", "sph"},
                      "none: the run ends at the failure decision; dem: a failed slope is handed over to "
-                     "super-quadric DEM grains (transition.*) that run out to rest on the failed slip plane"));
-  k.push_back(positive("runout.max_time", "30", "s", "longest DEM run-out after the transition (it ends at rest)"));
+                     "super-quadric DEM grains (transition.*) that run out to rest on the failed slip plane; "
+                     "sph: the SPH run continues with the residual cohesion until the mass is at rest"));
+  k.push_back(positive("runout.max_time", "30", "s", "longest run-out after the failure decision (it ends at rest)"));
+  k.push_back(number("runout.residual_cohesion", "0", 0.0, std::nullopt, "Pa",
+                     "runout.method sph: the post-failure cohesion of the run-out"));
+  k.push_back(positive("runout.rest_speed", "0.01", "m/s",
+                       "runout.method sph: at rest once the mass-weighted mean speed of the soil stays below this for "
+                       "time.rest_window"));
   k.push_back(positive("runout.output_interval", "0.25", "s", "simulated time between DEM snapshots (dem.pvd)"));
   k.push_back(positive("transition.major_axis_min", "0.25", "m", "grain major axis 2a uniform from this ..."));
   k.push_back(positive("transition.major_axis_max", "0.50", "m", "... to this (paper: 0.25-0.50 m)"));

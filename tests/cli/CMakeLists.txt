@@ -14,6 +14,7 @@ add_executable(cli_tests
   SceneDocsTest.cpp
   SceneFuzzTest.cpp
   SphColumnCollapseTest.cpp
+  SphRunoutTest.cpp
 )
 target_compile_definitions(cli_tests PRIVATE
   LANDSLIDE_EXE="$<TARGET_FILE:landslide>"

@@ -10,25 +10,13 @@
 
 namespace landslide::app {
 
-PhaseRecord DepositPhase::run(RunContext& c) {
-  const auto wall0 = std::chrono::steady_clock::now();
+void recordDeposit(RunContext& c, const coupling::DepositMeasures& m, const nlohmann::json& runout_extra) {
   const TransitionArtifact& t = *c.transition;
-  const RunoutArtifact& a = *c.runout;
-  const double d_mean = grainShapes(c.scene).meanEquivalentDiameter();
-  const coupling::DepositMeasures m =
-      coupling::measureDeposit(a.grains, t.ground, t.slip.points.front(), t.slice_thickness, 2.0 * d_mean);
-  PhaseRecord r{"deposit", t.failure_time + a.duration, t.failure_time + a.duration, 0.0, a.grains.size(),
-                "completed"};
   c.summary["runout"] = {{"distance_m", m.runout_distance},
                          {"front_x_m", m.front_x},
                          {"lower_exit_x_m", t.ground.lower_exit_x},
-                         {"front_speed_max_m_s", a.front_speed_max},
-                         {"front_speed_initial_m_s", a.front_speed_initial},
-                         {"mean_speed_4s_after_failure_m_s", a.mean_speed_at_4s},
-                         {"travel_angle_deg", m.travel_angle_deg},
-                         {"time_to_rest_s", a.at_rest ? nlohmann::json(a.duration) : nlohmann::json(nullptr)},
-                         {"at_rest", a.at_rest},
-                         {"detached_grains", m.detached}};
+                         {"travel_angle_deg", m.travel_angle_deg}};
+  c.summary["runout"].update(runout_extra);
   c.summary["deposit"] = {{"fraction_on_slip_plane", m.fraction_on_slip_plane},
                           {"volume_m3", m.volume},
                           {"max_thickness_m", m.max_thickness},
@@ -43,6 +31,24 @@ PhaseRecord DepositPhase::run(RunContext& c) {
   writeFileAtomically(c.dir / "analysis" / "deposit_profile.csv", csv.str());
   writeFileAtomically(c.dir / "analysis" / "deposit.json",
                       nlohmann::json{{"runout", c.summary["runout"]}, {"deposit", c.summary["deposit"]}}.dump(2) + "\n");
+}
+
+PhaseRecord DepositPhase::run(RunContext& c) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const TransitionArtifact& t = *c.transition;
+  const RunoutArtifact& a = *c.runout;
+  const double d_mean = grainShapes(c.scene).meanEquivalentDiameter();
+  const coupling::DepositMeasures m =
+      coupling::measureDeposit(a.grains, t.ground, t.slip.points.front(), t.slice_thickness, 2.0 * d_mean);
+  PhaseRecord r{"deposit", t.failure_time + a.duration, t.failure_time + a.duration, 0.0, a.grains.size(),
+                "completed"};
+  recordDeposit(c, m,
+                {{"front_speed_max_m_s", a.front_speed_max},
+                 {"front_speed_initial_m_s", a.front_speed_initial},
+                 {"mean_speed_4s_after_failure_m_s", a.mean_speed_at_4s},
+                 {"time_to_rest_s", a.at_rest ? nlohmann::json(a.duration) : nlohmann::json(nullptr)},
+                 {"at_rest", a.at_rest},
+                 {"detached_grains", m.detached}});
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

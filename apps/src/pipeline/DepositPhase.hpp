@@ -12,4 +12,8 @@ class DepositPhase final : public Phase {
   PhaseRecord run(RunContext& context) override;
 };
 
+// The deposit's figures into summary.json (`runout` with `runout_extra` added, `deposit`) and
+// DIR/analysis/deposit_profile.csv + deposit.json, for the DEM and the SPH run-out alike.
+void recordDeposit(RunContext& c, const coupling::DepositMeasures& m, const nlohmann::json& runout_extra);
+
 }  // namespace landslide::app

@@ -7,6 +7,7 @@
 #include "pipeline/DemRunoutPhase.hpp"
 #include "pipeline/DepositPhase.hpp"
 #include "pipeline/PhaseRunner.hpp"
+#include "pipeline/SphDepositPhase.hpp"
 #include "pipeline/SphFailurePhase.hpp"
 #include "pipeline/TransitionPhase.hpp"
 
@@ -16,12 +17,19 @@ namespace landslide::app {
 
 bool isLandslideScene(const Scene& scene) {
   return std::get<std::string>(scene.value("solver")) == "sph" &&
-         std::get<std::string>(scene.value("runout.method")) == "dem";
+         std::get<std::string>(scene.value("runout.method")) != "none";
 }
 
-std::vector<std::unique_ptr<Phase>> landslidePhases() {
+std::vector<std::unique_ptr<Phase>> landslidePhases(const std::string& runout_method) {
   std::vector<std::unique_ptr<Phase>> p;
   p.push_back(std::make_unique<SphFailurePhase>());
+  if (runout_method == "sph") {
+    // The SPH run goes on past the decision by itself (its run-out stage); the transition only finds
+    // the slip surface and the mobilised mass at the decision, which the deposit is measured by.
+    p.push_back(std::make_unique<TransitionPhase>(false));
+    p.push_back(std::make_unique<SphDepositPhase>());
+    return p;
+  }
   p.push_back(std::make_unique<TransitionPhase>());
   p.push_back(std::make_unique<DemRunoutPhase>());
   p.push_back(std::make_unique<DepositPhase>());
@@ -61,7 +69,11 @@ void resumeFromRecord(RunContext& c, const nlohmann::json& record) {
 }
 
 RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
-  const auto phases_to_run = landslidePhases();
+  const std::string method = std::get<std::string>(scene.value("runout.method"));
+  const auto phases_to_run = landslidePhases(method);
+  if (setup.restart && setup.restart->stage == "runout")
+    throw std::invalid_argument("the checkpoint was written in the SPH run-out stage (runout.method: sph), which "
+                                "cannot be resumed yet; restart from the run's checkpoint_gravity.h5, or run again");
   // A checkpoint written inside a phase after the transition resumes there: the phases before it
   // are not run again; their record comes from the checkpoint.
   std::string resume_at;
@@ -94,6 +106,9 @@ RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup&
   c.summary["phases"] = phases;
   c.summary["pipeline"] = "landslide";
   c.summary["wall_time_s"] = wall;
+  if (method == "sph" && c.transition && c.ok && c.sph && c.sph->runout_particles) {
+    c.summary["outputs"] = {{"sph", "sph.pvd"}, {"deposit", "analysis/deposit.json"}};
+  }
   if (c.transition && c.runout && c.ok) {
     writeParaviewScript(c);
     writeLandslideFigure(c);

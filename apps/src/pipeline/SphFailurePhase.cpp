@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 namespace landslide::app {
 
@@ -30,6 +31,15 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
     c.phases.push_back({"sph.gravity", t0, t1, gravity_wall, soil, status});
     wall = std::max(0.0, wall - gravity_wall);
   }
+  // runout.method sph: the run-out stage after the decision, in the same solver run, as its own record.
+  std::optional<PhaseRecord> runout;
+  if (out.runout_particles && s.contains("stage_wall_start_s") && s["stage_wall_start_s"].contains("runout")) {
+    const double w0 = s["stage_wall_start_s"]["runout"].get<double>();
+    const double runout_wall = std::max(0.0, s["wall_time_s"].get<double>() - w0);
+    runout = PhaseRecord{"sph.runout", out.end_time, out.runout_end_time, runout_wall, soil,
+                         out.runout_at_rest ? "at_rest" : "time_limit"};
+    wall = std::max(0.0, wall - runout_wall);
+  }
   PhaseRecord r{"sph.failure", s["stages"].contains("failure") ? s["stages"]["failure"].get<double>() : 0.0,
                 out.end_time, wall, soil, "undecided"};
   if (!out.ok) {
@@ -42,6 +52,13 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
   c.summary["status"] = r.status == "failed" ? "failed" : (r.status == "stable" ? "stable" : s["status"]);
   if (r.status != "failed") c.finished = true;  // nothing to hand over: a stable slope ends here
   c.sph = std::move(out);
+  if (runout) {
+    // The phase list reads in time order: sph.failure, then its run-out (the transition that follows
+    // in the list measures the slope at the decision).
+    c.phases.push_back(r);
+    if (!c.ok) runout->status = "numerical_failure";
+    return *runout;
+  }
   return r;
 }
 

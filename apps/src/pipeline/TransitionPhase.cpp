@@ -148,9 +148,38 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
 
     const coupling::GrainShapeDistribution shapes = grainShapes(scene);
     t.slice_thickness = slice3d ? c.sph->summary["scene"]["geometry"]["width"].get<double>()
-                                : (scene.number("transition.slice_thickness") > 0.0
-                                       ? scene.number("transition.slice_thickness")
-                                       : 3.0 * shapes.major_axis_max);
+                        : !fill_grains_ ? 1.0  // plane strain: per metre of width
+                                        : (scene.number("transition.slice_thickness") > 0.0
+                                               ? scene.number("transition.slice_thickness")
+                                               : 3.0 * shapes.major_axis_max);
+    const double floor_length = scene.number("transition.floor_length") > 0.0
+                                    ? scene.number("transition.floor_length")
+                                    : 3.0 * c.sph->summary["failure"]["slope_height_m"].get<double>();
+    t.slope_height = c.sph->summary["failure"]["slope_height_m"].get<double>();
+    const double width_factor = slice3d ? 1.0 : t.slice_thickness;
+    if (!fill_grains_) {
+      if (!t.slip.found || t.slip.mobilised.empty())
+        throw coupling::TransitionError("no slip surface with a mobilised mass above it was found at the failure decision");
+      for (const std::size_t i : t.slip.mobilised) {
+        t.sph_mass += p.mass[i] * width_factor;
+        t.sph_momentum += p.mass[i] * width_factor * p.velocity[i];
+      }
+      t.ground = coupling::runoutGround(t.slip, ground, base, ground.xmax() + floor_length);
+      c.transition = std::move(t);
+      c.summary["transition"] = {{"method", "sph"},
+                                 {"sph_mobilised_mass_kg", c.transition->sph_mass},
+                                 {"mobilised_particles", c.transition->slip.mobilised.size()},
+                                 {"region_area_m2", c.transition->region.area()},
+                                 {"time_s", c.transition->failure_time},
+                                 {"slip_surface",
+                                  {{"upper_exit", {c.transition->slip.points.front().x, c.transition->slip.points.front().y}},
+                                   {"lower_exit", {c.transition->slip.points.back().x, c.transition->slip.points.back().y}},
+                                   {"max_depth_m", c.transition->slip.max_depth},
+                                   {"length_m", c.transition->slip.length}}}};
+      r.particles = c.transition->slip.mobilised.size();
+      r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      return r;
+    }
     coupling::GrainFillSettings fs;
     fs.shapes = shapes;
     fs.target_solid_fraction = target_solid_fraction;
@@ -171,7 +200,6 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
                                                               t.fill.grains.position);
     for (std::size_t i = 0; i < v.size(); ++i) t.fill.grains.velocity[i] = v[i];
     // Mass and momentum on both sides: SPH masses are per metre of width in plane strain.
-    const double width_factor = slice3d ? 1.0 : t.slice_thickness;
     for (const std::size_t i : t.slip.mobilised) {
       t.sph_mass += p.mass[i] * width_factor;
       t.sph_momentum += p.mass[i] * width_factor * p.velocity[i];
@@ -192,10 +220,6 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
       t.fill.grains.velocity[i] += dv;
       t.dem_momentum += t.fill.grains.mass[i] * t.fill.grains.velocity[i];
     }
-    const double floor_length = scene.number("transition.floor_length") > 0.0
-                                    ? scene.number("transition.floor_length")
-                                    : 3.0 * c.sph->summary["failure"]["slope_height_m"].get<double>();
-    t.slope_height = c.sph->summary["failure"]["slope_height_m"].get<double>();
     t.ground = coupling::runoutGround(t.slip, ground, base, ground.xmax() + floor_length);
   } catch (const coupling::TransitionError& e) {
     c.ok = false;

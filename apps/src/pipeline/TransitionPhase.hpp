@@ -9,8 +9,14 @@ namespace landslide::app {
 
 class TransitionPhase final : public Phase {
  public:
+  // Without grains (runout.method sph): the slip surface, the mobilised region and mass, and the ground
+  // the deposit is measured on; the SPH run goes on by itself.
+  explicit TransitionPhase(bool fill_grains = true) : fill_grains_(fill_grains) {}
   std::string name() const override { return "transition"; }
   PhaseRecord run(RunContext& context) override;
+
+ private:
+  bool fill_grains_;
 };
 
 // The DEM settings of the landslide's grains from the scene's contact.* and dem.* keys; the stiffness

@@ -50,31 +50,43 @@ DepositFront depositFront(std::vector<std::pair<double, double>> spans, double g
 
 DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& ground, const Point2& crown,
                                double slice, double bin) {
+  std::vector<DepositBody> bodies(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double front = frontOf(p, i);
+    bodies[i] = {p.position[i].x(), 2.0 * p.position[i].x() - front, front, topOf(p, i), p.mass[i]};
+  }
+  return measureDeposit(bodies, ground, crown, slice, bin);
+}
+
+DepositMeasures measureDeposit(const std::vector<DepositBody>& bodies, const RunoutGround& ground,
+                               const Point2& crown, double slice, double bin) {
   DepositMeasures m;
-  const DepositFront f = depositFront(p, 2.0 * bin);
+  std::vector<std::pair<double, double>> spans(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) spans[i] = {bodies[i].back, bodies[i].front};
+  const DepositFront f = depositFront(std::move(spans), 2.0 * bin);
   m.front_x = f.x;
   m.detached = f.detached;
   m.runout_distance = f.x - ground.lower_exit_x;
   const double tip_y = ground.heightAt(f.x);
   m.travel_angle_deg = std::atan2(crown.y - tip_y, f.x - crown.x) * 180.0 / M_PI;
   double total = 0.0, on_plane = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    total += p.mass[i];
-    if (p.position[i].x() < ground.lower_exit_x) on_plane += p.mass[i];
+  for (const DepositBody& b : bodies) {
+    total += b.mass;
+    if (b.x < ground.lower_exit_x) on_plane += b.mass;
   }
   m.fraction_on_slip_plane = total > 0 ? on_plane / total : 0.0;
-  // Thickness profile: the highest grain top in each bin above the run-out ground there.
+  if (bodies.empty()) return m;
+  // Thickness profile: the highest top in each bin above the run-out ground there.
   double xlo = 1e300, xhi = -1e300;
-  for (std::size_t i = 0; i < p.size(); ++i) xlo = std::min(xlo, p.position[i].x()), xhi = std::max(xhi, p.position[i].x());
-  if (p.size() == 0) return m;
+  for (const DepositBody& b : bodies) xlo = std::min(xlo, b.x), xhi = std::max(xhi, b.x);
   m.profile.bin = bin;
   m.profile.x0 = std::floor(xlo / bin) * bin;
   const std::size_t nb = static_cast<std::size_t>(std::ceil((xhi - m.profile.x0) / bin)) + 1;
   m.profile.thickness.assign(nb, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const std::size_t b = std::min(nb - 1, static_cast<std::size_t>((p.position[i].x() - m.profile.x0) / bin));
+  for (const DepositBody& body : bodies) {
+    const std::size_t b = std::min(nb - 1, static_cast<std::size_t>((body.x - m.profile.x0) / bin));
     const double xc = m.profile.x0 + (b + 0.5) * bin;
-    m.profile.thickness[b] = std::max(m.profile.thickness[b], topOf(p, i) - ground.heightAt(xc));
+    m.profile.thickness[b] = std::max(m.profile.thickness[b], body.top - ground.heightAt(xc));
   }
   for (double t : m.profile.thickness) {
     m.max_thickness = std::max(m.max_thickness, t);

@@ -13,6 +13,7 @@ std::string toString(Stage s) {
     case Stage::Gravity: return "gravity";
     case Stage::Failure: return "failure";
     case Stage::Dynamic: return "dynamic";
+    case Stage::Runout: return "runout";
   }
   return "unknown";
 }
@@ -117,10 +118,18 @@ void SphSolver::kick(double dt) {
 }
 
 void SphSolver::drift(double dt) {
+  // Large deformation (a released column, a run-out): a particle whose neighbours spread away (a thin
+  // front, a free surface opening) loses density by the continuity equation although the soil around it
+  // did not dilate: the kernel sum lacks neighbours, not the soil volume. Cohesionless soil separates
+  // there instead, so its density is kept at least the reference one (as SPHinXsys's free-surface
+  // density treatment does); the slope stages, at small strain, keep the plain continuity equation.
+  const bool floor = stage_ == Stage::Dynamic || stage_ == Stage::Runout;
+  const double rho0 = settings_.material.density;
   parallelFor(0, particles_.soilCount(), [&](std::size_t a) {
     particles_.position[a] += dt * particles_.velocity[a];
     domain_.wrap(particles_.position[a]);
     particles_.density[a] += dt * particles_.density_rate[a];
+    if (floor && particles_.density[a] < rho0) particles_.density[a] = rho0;
   });
 }
 
@@ -164,13 +173,31 @@ HistoryRecord SphSolver::measure() const {
   return r;
 }
 
+double SphSolver::stageCohesion(Stage s) const {
+  if (s == Stage::Gravity) return settings_.loading.gravity_cohesion;
+  if (s == Stage::Runout) return runout_cohesion_;
+  return settings_.material.cohesion;
+}
+
+void SphSolver::continueAsRunout(double residual_cohesion, double max_time, double rest_speed, double rest_window) {
+  if (stage_ != Stage::Failure || !detector_.decision().decided)
+    throw std::logic_error("continueAsRunout: only after the failure stage's decision");
+  runout_cohesion_ = residual_cohesion;
+  settings_.time.end = time_ + max_time;
+  settings_.time.rest_speed = rest_speed;
+  settings_.time.rest_window = rest_window;
+  pending_runout_ = true;
+  stage_complete_ = true;  // run() starts the run-out stage
+}
+
 void SphSolver::beginStage(Stage s, SolverObserver& observer) {
   stage_ = s;
   stage_start_ = time_;
   quiet_since_ = -1.0;
-  const auto& m = settings_.material;
-  model_->setCohesion(s == Stage::Gravity ? settings_.loading.gravity_cohesion : m.cohesion);
-  if (s != Stage::Gravity) {
+  model_->setCohesion(stageCohesion(s));
+  if (s == Stage::Runout) {
+    stage_reference_ = particles_.position;  // the failure decision's plastic strain and detector are kept
+  } else if (s != Stage::Gravity) {
     stage_reference_ = particles_.position;
     // Plastic strain of the (nearly elastic) gravity stage is not part of the failure analysis.
     std::fill(particles_.plastic_strain.begin(), particles_.plastic_strain.end(), 0.0);
@@ -200,11 +227,11 @@ bool SphSolver::stageFinished(const HistoryRecord& r) {
     }
     return elapsed >= L.gravity_max_time;
   }
-  if (stage_ == Stage::Dynamic && settings_.time.rest_speed > 0.0) {
+  if ((stage_ == Stage::Dynamic || stage_ == Stage::Runout) && settings_.time.rest_speed > 0.0) {
     // A body released from rest moves within a few steps, so the quiet clock restarts long before the
     // window has passed; what stays quiet for a whole window has come to rest (or never moved).
     if (quietFor(settings_.time.rest_speed) >= settings_.time.rest_window) {
-      equilibrium_time_ = time_;
+      rest_time_ = time_;
       return true;
     }
     return false;
@@ -222,6 +249,10 @@ void SphSolver::completeStage(SolverObserver& observer) {
   if (stage_ == Stage::Gravity && settings_.loading.mode == LoadingMode::TwoStage) {
     observer.snapshot(*this);
     beginStage(Stage::Failure, observer);
+    stage_complete_ = false;
+  } else if (stage_ == Stage::Failure && pending_runout_) {
+    pending_runout_ = false;
+    beginStage(Stage::Runout, observer);
     stage_complete_ = false;
   } else {
     finished_ = true;
@@ -274,7 +305,7 @@ void SphSolver::run(SolverObserver& observer) {
   if (stage_ == Stage::Failure && !detector_.decision().decided)
     detector_.decideNow(time_, measure().stage_displacement);
   observer.snapshot(*this);
-  wall_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  wall_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 SolverState SphSolver::state() const {
@@ -326,6 +357,7 @@ void SphSolver::restore(const SolverState& s) {
   if (s.stage == "gravity") stage = Stage::Gravity;
   else if (s.stage == "failure") stage = Stage::Failure;
   else if (s.stage == "dynamic") stage = Stage::Dynamic;
+  else if (s.stage == "runout") stage = Stage::Runout;  // this solver's own last good state (see continueAsRunout)
   else throw std::invalid_argument("checkpoint has an unknown stage '" + s.stage + "'");
 
   p.position = s.position;
@@ -348,7 +380,7 @@ void SphSolver::restore(const SolverState& s) {
   next_history_ = s.next_history;
   next_output_ = s.next_output;
   stage_complete_ = s.stage_complete;
-  model_->setCohesion(stage_ == Stage::Gravity ? settings_.loading.gravity_cohesion : settings_.material.cohesion);
+  model_->setCohesion(stageCohesion(stage_));
   detector_.restore(s.detector_start, s.detector_times, s.detector_speeds, s.detector_displacements,
                     s.detector_critical_seen);
   started_ = true;

@@ -40,6 +40,13 @@ struct DepositMeasures {
 // thickness, `bin` the profile's bin width (about a grain).
 DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& ground, const Point2& crown,
                                double slice, double bin);
+// The same on any bodies (SPH particles: x -+ dx/2, top y + dx/2), so a continuum run-out is measured
+// as the grains' is.
+struct DepositBody {
+  double x = 0.0, back = 0.0, front = 0.0, top = 0.0, mass = 0.0;
+};
+DepositMeasures measureDeposit(const std::vector<DepositBody>& bodies, const RunoutGround& ground,
+                               const Point2& crown, double slice, double bin);
 
 double topOf(const dem::DemParticles& p, std::size_t i);
 // The highest grain top (0 without grains): a bed's or a column's height above y = 0.

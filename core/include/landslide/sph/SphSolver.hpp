@@ -29,7 +29,9 @@ enum class LoadingMode {
   Gravity,   // the damped gravity stage only (geostatic state)
   Dynamic,   // one undamped stage from rest with the physical cohesion
 };
-enum class Stage { Gravity, Failure, Dynamic };
+// Runout: a failed slope continued with its residual strength until the mass comes to rest
+// (runout.method sph); entered by continueAsRunout() after the failure decision.
+enum class Stage { Gravity, Failure, Dynamic, Runout };
 std::string toString(Stage s);
 
 struct LoadingSettings {
@@ -115,6 +117,11 @@ class SphSolver {
   // continues from the restored state.
   void run(SolverObserver& observer);
 
+  // After a failure decision: the run continues undamped with the cohesion dropped to `residual_cohesion`
+  // until the mass-weighted mean speed has stayed below `rest_speed` for `rest_window` (rest), or until
+  // `max_time` after the decision; call run() again to do it. Displacements count from here.
+  void continueAsRunout(double residual_cohesion, double max_time, double rest_speed, double rest_window);
+
   // The full state, for checkpoints, and its inverse. restore() needs a solver built from a scene with
   // the same geometry and spacing (the same particles); it throws std::invalid_argument otherwise.
   SolverState state() const;
@@ -133,9 +140,10 @@ class SphSolver {
   double smoothingLength() const { return kernel_->smoothingLength(); }
   double dampingCoefficient() const;  // eta of eq. 18 in the current stage (0 if undamped)
   const FailureDetector& failureDetector() const { return detector_; }
-  // When stage 1 reached equilibrium, or a dynamic run came to rest.
-  std::optional<double> equilibriumTime() const { return equilibrium_time_; }
-  double wallSeconds() const { return wall_seconds_; }
+  std::optional<double> equilibriumTime() const { return equilibrium_time_; }  // stage 1's
+  // When a dynamic run or a run-out came to rest (time.rest_speed, runout.rest_speed).
+  std::optional<double> restTime() const { return rest_time_; }
+  double wallSeconds() const { return wall_seconds_; }  // of all run() calls
   HistoryRecord measure() const;
   // The state at the last history sample that passed the guard: what a failed run saves.
   const SolverState& lastGoodState() const { return last_good_; }
@@ -145,6 +153,7 @@ class SphSolver {
 
  private:
   void beginStage(Stage s, SolverObserver& observer);
+  double stageCohesion(Stage s) const;
   void applyBodyForces();
   void kick(double dt);
   void drift(double dt);
@@ -154,6 +163,7 @@ class SphSolver {
   void completeStage(SolverObserver& observer);
 
   SolverSettings settings_;
+  double runout_cohesion_ = 0.0;
   Domain domain_;
   ParticleSet particles_;
   std::unique_ptr<SmoothingKernel> kernel_;
@@ -169,7 +179,7 @@ class SphSolver {
   double time_ = 0.0;
   double stage_start_ = 0.0;
   double quiet_since_ = -1.0;
-  std::optional<double> equilibrium_time_;
+  std::optional<double> equilibrium_time_, rest_time_;
   std::size_t steps_ = 0;
   double wall_seconds_ = 0.0;
   double next_history_ = 0.0;
@@ -177,6 +187,7 @@ class SphSolver {
   bool started_ = false;
   bool stage_complete_ = false;
   bool finished_ = false;
+  bool pending_runout_ = false;
 };
 
 }  // namespace landslide

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# SPH granular column collapse (data/scenes/column_collapse.yaml, Bui et al. 2008's rods) at aspect
+# ratios 0.5, 1 and 2 and three spacings (H0/dx = 10, 20, 40 for H0 = 0.1 m), normalised run-out
+# against the planar laws of Lube et al. (2005) and Lajeunesse et al. (2005) and the rods' laws of
+# Nguyen/Bui et al.; the run-out's convergence with spacing. In a 1 m tank, so that no front reaches the
+# end wall. Writes OUTDIR/<case>/ runs, bench/results/sph_column_collapse.json and prints the table.
+# Usage: bench/sph_column_collapse_sweep.sh OUTDIR [EXTRA --set ...]   (about 15 minutes on 2 cores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:?usage: $0 OUTDIR [--set key=value ...]}
+shift
+exe=build/bin/landslide
+scene=data/scenes/column_collapse.yaml
+mkdir -p "$out" bench/results
+# a: L0 H0 (m)
+declare -A L0=([0.5]=0.2 [1]=0.1 [2]=0.1) H0=([0.5]=0.1 [1]=0.1 [2]=0.2)
+for a in 0.5 1 2; do
+  for dx in 0.01 0.005 0.0025; do
+    L=${L0[$a]} H=${H0[$a]}
+    "$exe" run "$scene" --out "$out/a${a}_dx$dx" --force --quiet \
+      --set "geometry.surface=[[0, $H], [$L, $H], [$L, 0], [1.0, 0]]" --set geometry.wall_height=0.25 \
+      --set sph.spacing="$dx" --set time.end=3 --set output.interval=0.1 "$@" > /dev/null || true
+  done
+done
+/usr/bin/python3 - "$out" "$(git rev-parse --short HEAD)" <<'PY'
+import json, sys, pathlib, platform, os, subprocess
+out = pathlib.Path(sys.argv[1])
+rows = []
+for d in sorted(out.iterdir()):
+    f = d / "summary.json"
+    if not f.exists():
+        continue
+    s = json.loads(f.read_text())
+    r, dep, ref = s["runout"], s["deposit"], s["references"]
+    rows.append({"case": d.name, "aspect_ratio": dep["aspect_ratio"], "spacing_m": s["scene"]["sph"]["spacing"],
+                 "normalised_runout": r["normalised"], "final_length_m": r["final_length_m"],
+                 "final_height_m": dep["final_height_m"], "height_ratio": dep["initial_height_m"] / dep["final_height_m"],
+                 "lube_2005": ref["lube_2005_normalised_runout"], "lajeunesse_2005": ref["lajeunesse_2005_normalised_runout"],
+                 "nguyen_runout_ratio": ref["nguyen_runout_ratio"], "nguyen_height_ratio": ref["nguyen_height_ratio"],
+                 "rest_reached": s["rest"]["reached"], "rest_time_s": s["rest"]["time_s"], "status": s["status"],
+                 "soil_particles": s["particles"]["soil"], "steps": s["steps"], "wall_time_s": s["wall_time_s"],
+                 "particle_steps_per_second": s["particle_steps_per_second"], "threads": s["threads"]})
+cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "")
+res = {"bench": "sph_column_collapse", "commit": sys.argv[2], "machine": {"cores": os.cpu_count(), "cpu": cpu,
+       "system": platform.platform()}, "runs": rows}
+pathlib.Path("bench/results/sph_column_collapse.json").write_text(json.dumps(res, indent=2) + "\n")
+fmt = lambda v: "  n/a" if v is None else f"{v:5.2f}"
+print(f"{'a':>4s} {'dx m':>7s} {'(L-L0)/L0':>9s} {'Lube':>5s} {'Laj':>5s} {'L/L0':>5s} {'Nguyen':>6s} {'H0/Hinf':>7s} {'Nguyen':>6s} {'rest s':>6s} {'N':>6s} {'p-steps/s':>9s} {'wall s':>6s}")
+for x in sorted(rows, key=lambda x: (x["aspect_ratio"], -x["spacing_m"])):
+    print(f"{x['aspect_ratio']:4.1f} {x['spacing_m']:7.4f} {x['normalised_runout']:9.2f} {fmt(x['lube_2005'])} {fmt(x['lajeunesse_2005'])} "
+          f"{x['normalised_runout'] + 1:5.2f} {fmt(x['nguyen_runout_ratio']):>6s} {x['height_ratio']:7.2f} {fmt(x['nguyen_height_ratio']):>6s} "
+          f"{(x['rest_time_s'] or float('nan')):6.2f} {x['soil_particles']:6d} {x['particle_steps_per_second']:9.3g} {x['wall_time_s']:6.0f}")
+PY
