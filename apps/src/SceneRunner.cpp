@@ -126,6 +126,9 @@ RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::s
     return in;
   }
   io::Checkpoint c = io::readCheckpoint(checkpoint);
+  if (c.state.stage == "runout")
+    throw io::CheckpointError(checkpoint + ": written in the SPH run-out stage (runout.method: sph), which cannot be "
+                              "resumed yet; restart from the run's checkpoint_gravity.h5, or run again");
   RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.state), std::nullopt,
                   std::move(c.pipeline)};
   if (isDemScene(in.scene))

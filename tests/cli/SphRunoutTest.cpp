@@ -49,6 +49,13 @@ TEST(SphRunout, FailedReferenceSlopeRunsOutToRestAndIsMeasuredAsTheDemDeposit) {
       dir);
   EXPECT_EQ(cmp.status, 1) << cmp.out << cmp.err;
   EXPECT_NE(cmp.out.find("fraction"), std::string::npos) << cmp.out;
+  // Its last checkpoint is inside the run-out stage, which cannot be resumed yet: refused, nothing written.
+  const CommandResult re = runLandslide("run --restart " + (dir / "run" / "checkpoint.h5").string() + " --out " +
+                                            (dir / "again").string(),
+                                        dir);
+  EXPECT_EQ(re.status, 2);
+  EXPECT_NE(re.err.find("run-out stage"), std::string::npos) << re.err;
+  EXPECT_FALSE(fs::exists(dir / "again"));
   fs::remove_all(dir);
 }
 

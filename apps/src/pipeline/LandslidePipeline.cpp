@@ -71,9 +71,6 @@ void resumeFromRecord(RunContext& c, const nlohmann::json& record) {
 RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
   const std::string method = std::get<std::string>(scene.value("runout.method"));
   const auto phases_to_run = landslidePhases(method);
-  if (setup.restart && setup.restart->stage == "runout")
-    throw std::invalid_argument("the checkpoint was written in the SPH run-out stage (runout.method: sph), which "
-                                "cannot be resumed yet; restart from the run's checkpoint_gravity.h5, or run again");
   // A checkpoint written inside a phase after the transition resumes there: the phases before it
   // are not run again; their record comes from the checkpoint.
   std::string resume_at;
