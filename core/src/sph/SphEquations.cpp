@@ -49,6 +49,7 @@ void SphEquations::computeForces(ParticleSet& p, const NeighbourList& neighbours
   if (use_art_stress)
     parallelFor(0, p.size(), [&](std::size_t a) { has_r[a] = !p.artificial_stress[a].isZero(0.0); });
 
+  pair_gradient_.resize(neighbours.pairSlots());
   parallelFor(0, p.soilCount(), [&](std::size_t a) {
     const Vec3& xa = p.position[a];
     const Vec3& va = p.velocity[a];
@@ -56,12 +57,16 @@ void SphEquations::computeForces(ParticleSet& p, const NeighbourList& neighbours
     const Mat3 sa = p.stress[a] / (rho_a * rho_a);
     const bool has_r_a = use_art_stress && has_r[a];
     Vec3 acc = Vec3::Zero();
+    std::size_t slot = neighbours.rowStart(a);
     for (int b : neighbours.of(a)) {
+      Vec3& cached = pair_gradient_[slot++];
+      cached.setZero();
       const Vec3 r = domain_.separation(xa, p.position[b]);
       const double d2 = r.squaredNorm();
       if (d2 >= support2) continue;
       const double d = std::sqrt(d2);
       const Vec3 gW = kernel_.gradient(r, d);
+      cached = gW;
       const double rho_b = p.density[b];
       Mat3 T = sa + p.stress[b] / (rho_b * rho_b);  // eq. 2
       const double vr = (va - p.velocity[b]).dot(r);
@@ -90,11 +95,11 @@ void SphEquations::computeStrainRates(ParticleSet& p, const NeighbourList& neigh
     double drho = 0.0;
     Mat3 L = Mat3::Zero();
     Mat3 B = Mat3::Zero();
+    std::size_t slot = neighbours.rowStart(a);
     for (int b : neighbours.of(a)) {
+      const Vec3& gW = pair_gradient_[slot++];
       const Vec3 r = domain_.separation(xa, p.position[b]);
-      const double d2 = r.squaredNorm();
-      if (d2 >= support2) continue;
-      const Vec3 gW = kernel_.gradient(r, std::sqrt(d2));
+      if (r.squaredNorm() >= support2) continue;  // the test computeForces made: the same pairs count
       const Vec3 vab = va - p.velocity[b];
       const double mb = p.mass[b];
       const double Vb = mb / p.density[b];

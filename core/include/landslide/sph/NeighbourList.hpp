@@ -23,6 +23,10 @@ class NeighbourList {
   std::span<const int> of(std::size_t a) const {
     return {indices_.data() + offsets_[a], indices_.data() + offsets_[a + 1]};
   }
+  // Slot of particle a's first candidate in the flat list: per-pair data of a lives at
+  // [rowStart(a), rowStart(a + 1)), in the order of of(a).
+  std::size_t rowStart(std::size_t a) const { return offsets_[a]; }
+  std::size_t pairSlots() const { return indices_.size(); }
   std::size_t rebuildCount() const { return rebuilds_; }
   double cutoff() const { return cutoff_; }
 

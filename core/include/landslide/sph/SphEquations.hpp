@@ -1,6 +1,8 @@
 #pragma once
 // The SPH right-hand sides for soil particles: continuity (eq. 1), velocity gradient and
 // momentum (eq. 2) with Monaghan artificial viscosity and the artificial-stress tensile correction.
+#include <vector>
+
 #include "landslide/Domain.hpp"
 #include "landslide/sph/NeighbourList.hpp"
 #include "landslide/sph/ParticleSet.hpp"
@@ -25,7 +27,9 @@ class SphEquations {
   void computeArtificialStress(ParticleSet& p) const;
   // Internal-force part of the acceleration of soil particles (eq. 2).
   void computeForces(ParticleSet& p, const NeighbourList& neighbours) const;
-  // density_rate (eq. 1) and velocity_gradient of soil particles, from the current velocities.
+  // density_rate (eq. 1) and velocity_gradient of soil particles, from the current velocities. It must
+  // follow computeForces on the same positions and neighbour list (the step's order: kick, then strain
+  // rates, then drift): it reuses the kernel gradients computed there instead of evaluating them again.
   void computeStrainRates(ParticleSet& p, const NeighbourList& neighbours) const;
 
  private:
@@ -34,6 +38,9 @@ class SphEquations {
   SphSettings settings_;
   double sound_speed_;
   double w_spacing_;  // W(dx), the normaliser of the artificial-stress factor
+  // Kernel gradient of every candidate pair slot of the neighbour list (zero outside the support),
+  // from computeForces, for computeStrainRates: the positions do not change between the two.
+  mutable std::vector<Vec3> pair_gradient_;
 };
 
 }  // namespace landslide
