@@ -3,6 +3,8 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 
 #include "AtomicFile.hpp"
@@ -78,6 +80,42 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
             {"nguyen_runout_ratio", orNull(coupling::nguyenRunoutRatio(a))},
             {"nguyen_height_ratio", orNull(coupling::nguyenHeightRatio(a))}}}};
 }
+
+// The SPH run-out's front speed as the DEM run-out measures it (DemRunoutPhase): the mass-weighted mean
+// speed of the leading particles (by x), as many as 5% of the mobilised mass holds, at every history
+// sample; everything else goes on to the run's recorder.
+class FrontSpeedTracker final : public SolverObserver {
+ public:
+  FrontSpeedTracker(SolverObserver& next, const SphSolver& solver, std::size_t leading)
+      : next_(next), solver_(solver), leading_(std::max<std::size_t>(1, leading)), start_(solver.time()) {}
+  void snapshot(const SphSolver& s) override { next_.snapshot(s); }
+  void history(const HistoryRecord& r) override {
+    next_.history(r);
+    const ParticleSet& p = solver_.particles();
+    const std::size_t n = p.soilCount(), k = std::min(leading_, n);
+    order_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) order_[i] = i;
+    std::partial_sort(order_.begin(), order_.begin() + k, order_.end(),
+                      [&](std::size_t a, std::size_t b) { return p.position[a].x() > p.position[b].x(); });
+    double m = 0.0, mv = 0.0;
+    for (std::size_t j = 0; j < k; ++j) m += p.mass[order_[j]], mv += p.mass[order_[j]] * p.velocity[order_[j]].norm();
+    const double v = m > 0 ? mv / m : 0.0;
+    max_ = std::max(max_, v);
+    if (r.time - start_ <= 1.0) initial_ = std::max(initial_, v);
+  }
+  void stageStarted(const SphSolver& s, Stage st) override { next_.stageStarted(s, st); }
+  void stageCompleted(const SphSolver& s, Stage st) override { next_.stageCompleted(s, st); }
+  void progress(const ProgressInfo& i) override { next_.progress(i); }
+  double maxSpeed() const { return max_; }
+  double initialSpeed() const { return initial_; }
+
+ private:
+  SolverObserver& next_;
+  const SphSolver& solver_;
+  std::size_t leading_;
+  double start_, max_ = 0.0, initial_ = 0.0;
+  std::vector<std::size_t> order_;
+};
 
 // The filters on the run so far (DIR/analysis): the summary's slip surface and mobilised mass.
 nlohmann::json analyse(const fs::path& dir) {
@@ -178,7 +216,18 @@ RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& set
       if (std::get<bool>(scene.value("output.analyze_failure"))) failure_analysis = analyse(dir);
       solver.continueAsRunout(scene.number("runout.residual_cohesion"), scene.number("runout.max_time"),
                               scene.number("runout.rest_speed"), scene.number("time.rest_window"));
-      solver.run(recorder);
+      // 5% of the mobilised particles (the analysis's mobilised volume over a particle's), as the DEM
+      // takes 5% of its grains; all soil when the analysis is off.
+      const double dx = settings.discretisation.spacing;
+      const double particle_volume = settings.domain.dimension == 3 ? dx * dx * dx : dx * dx;
+      double mobilised = static_cast<double>(solver.particles().soilCount());
+      if (failure_analysis && failure_analysis->contains("mobilised_volume_m3") &&
+          (*failure_analysis)["mobilised_volume_m3"].is_number())
+        mobilised = (*failure_analysis)["mobilised_volume_m3"].get<double>() / particle_volume;
+      FrontSpeedTracker tracker(recorder, solver, static_cast<std::size_t>(std::lround(0.05 * mobilised)));
+      solver.run(tracker);
+      out.runout_front_speed_max = tracker.maxSpeed();
+      out.runout_front_speed_initial = tracker.initialSpeed();
       out.runout_particles = std::make_shared<const ParticleSet>(solver.particles());
       out.runout_end_time = solver.time();
       out.runout_at_rest = solver.restTime().has_value();

@@ -37,6 +37,7 @@ struct RunOutcome {
   std::shared_ptr<const ParticleSet> runout_particles;  // runout.method sph only
   double runout_end_time = 0.0;
   bool runout_at_rest = false;
+  double runout_front_speed_max = 0.0, runout_front_speed_initial = 0.0;  // m/s, the DEM's front rule
 };
 
 // `dir` must have been checked (checkOutputDirectory); it is created. Throws std::invalid_argument when

@@ -38,6 +38,10 @@ TEST(SphRunout, FailedReferenceSlopeRunsOutToRestAndIsMeasuredAsTheDemDeposit) {
   EXPECT_TRUE(ro["at_rest"].get<bool>());
   EXPECT_GT(ro["distance_m"].get<double>(), 1.0);
   EXPECT_GT(ro["front_x_m"].get<double>(), ro["lower_exit_x_m"].get<double>());
+  // The front's speed by the DEM's rule (the leading 5% of the mobilised mass), against the paper's
+  // Figure 6 (about 2 m/s), in the DEM landslide test's band.
+  EXPECT_GE(ro["front_speed_max_m_s"].get<double>(), 1.0);
+  EXPECT_LE(ro["front_speed_max_m_s"].get<double>(), 5.0);
   const double f = s["deposit"]["fraction_on_slip_plane"].get<double>();
   EXPECT_GT(f, 0.0);
   EXPECT_LT(f, 1.0);

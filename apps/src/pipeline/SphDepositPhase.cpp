@@ -24,7 +24,8 @@ PhaseRecord SphDepositPhase::run(RunContext& c) {
       coupling::measureDeposit(bodies, t.ground, t.slip.points.front(), t.slice_thickness, 2.0 * dx);
   const double duration = c.sph->runout_end_time - t.failure_time;
   recordDeposit(c, m,
-                {{"front_speed_max_m_s", nullptr},  // not tracked in the SPH run-out yet
+                {{"front_speed_max_m_s", c.sph->runout_front_speed_max},
+                 {"front_speed_initial_m_s", c.sph->runout_front_speed_initial},
                  {"time_to_rest_s", c.sph->runout_at_rest ? nlohmann::json(duration) : nlohmann::json(nullptr)},
                  {"at_rest", c.sph->runout_at_rest},
                  {"detached_particles", m.detached}});
