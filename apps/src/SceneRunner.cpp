@@ -56,6 +56,10 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
   const SolverSettings& st = solver.settings();
   const double dx = st.discretisation.spacing;
   const double x0 = st.geometry.xMin(), base = st.geometry.base;
+  struct Extent {
+    double length, height;
+    std::size_t detached;
+  };
   auto extent = [&](const std::vector<Vec3>& x) {
     std::vector<std::pair<double, double>> spans(p.soilCount());
     double top = base;
@@ -64,11 +68,11 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
       top = std::max(top, x[a].y() + 0.5 * dx);
     }
     const coupling::DepositFront f = coupling::depositFront(std::move(spans), 2.0 * dx);
-    return std::tuple{f.x - x0, top - base, f.detached};
+    return Extent{f.x - x0, top - base, f.detached};
   };
-  const auto [L0, H0, detached0] = extent(p.initial_position);
-  const auto [L, H, detached] = extent(p.position);
-  (void)detached0;  // the initial column is one mass
+  const Extent start = extent(p.initial_position), now = extent(p.position);
+  const double L0 = start.length, H0 = start.height, L = now.length, H = now.height;
+  const std::size_t detached = now.detached;
   const double a = L0 > 0 ? H0 / L0 : 0.0;
   auto orNull = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   return {{"runout", {{"initial_length_m", L0}, {"final_length_m", L}, {"normalised", L0 > 0 ? (L - L0) / L0 : 0.0}}},
@@ -81,25 +85,18 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
             {"nguyen_height_ratio", orNull(coupling::nguyenHeightRatio(a))}}}};
 }
 
-// The SPH run-out's front speed as the DEM run-out measures it (DemRunoutPhase): the mass-weighted mean
-// speed of the leading particles (by x), as many as 5% of the mobilised mass holds, at every history
-// sample; everything else goes on to the run's recorder.
+// The SPH run-out's front speed by the DEM run-out's rule (coupling::frontMaterialSpeed) over as many
+// leading particles as 5% of the mobilised mass holds, at every history sample; everything else goes on
+// to the run's recorder.
 class FrontSpeedTracker final : public SolverObserver {
  public:
   FrontSpeedTracker(SolverObserver& next, const SphSolver& solver, std::size_t leading)
-      : next_(next), solver_(solver), leading_(std::max<std::size_t>(1, leading)), start_(solver.time()) {}
+      : next_(next), solver_(solver), leading_(leading), start_(solver.time()) {}
   void snapshot(const SphSolver& s) override { next_.snapshot(s); }
   void history(const HistoryRecord& r) override {
     next_.history(r);
     const ParticleSet& p = solver_.particles();
-    const std::size_t n = p.soilCount(), k = std::min(leading_, n);
-    order_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) order_[i] = i;
-    std::partial_sort(order_.begin(), order_.begin() + k, order_.end(),
-                      [&](std::size_t a, std::size_t b) { return p.position[a].x() > p.position[b].x(); });
-    double m = 0.0, mv = 0.0;
-    for (std::size_t j = 0; j < k; ++j) m += p.mass[order_[j]], mv += p.mass[order_[j]] * p.velocity[order_[j]].norm();
-    const double v = m > 0 ? mv / m : 0.0;
+    const double v = coupling::frontMaterialSpeed(p.position, p.velocity, p.mass, p.soilCount(), leading_);
     max_ = std::max(max_, v);
     if (r.time - start_ <= 1.0) initial_ = std::max(initial_, v);
   }
@@ -114,7 +111,6 @@ class FrontSpeedTracker final : public SolverObserver {
   const SphSolver& solver_;
   std::size_t leading_;
   double start_, max_ = 0.0, initial_ = 0.0;
-  std::vector<std::size_t> order_;
 };
 
 // The filters on the run so far (DIR/analysis): the summary's slip surface and mobilised mass.

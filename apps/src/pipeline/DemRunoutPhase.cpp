@@ -26,18 +26,9 @@ double meanSpeed(const dem::DemParticles& p) {
   for (std::size_t i = 0; i < p.size(); ++i) m += p.mass[i], mv += p.mass[i] * p.velocity[i].norm();
   return m > 0 ? mv / m : 0.0;
 }
-// The speed of the front: the mass-weighted mean speed of the leading 5% of the grains (by x). The
-// position of the gap-rule front jumps when a grain joins or leaves the continuous mass, so its time
-// derivative is no speed; the front material's own speed is what the paper quotes (Figure 6a).
+// The front material's speed (core/coupling's rule) over the leading 5% of the grains.
 double frontSpeed(const dem::DemParticles& p) {
-  std::vector<std::size_t> order(p.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  const std::size_t k = std::max<std::size_t>(1, p.size() / 20);
-  std::partial_sort(order.begin(), order.begin() + k, order.end(),
-                    [&](std::size_t a, std::size_t b) { return p.position[a].x() > p.position[b].x(); });
-  double m = 0.0, mv = 0.0;
-  for (std::size_t j = 0; j < k; ++j) m += p.mass[order[j]], mv += p.mass[order[j]] * p.velocity[order[j]].norm();
-  return m > 0 ? mv / m : 0.0;
+  return coupling::frontMaterialSpeed(p.position, p.velocity, p.mass, p.size(), p.size() / 20);
 }
 
 double resumeTime(const io::PipelineCheckpoint* resume) { return resume ? resume->dem.time : 0.0; }

@@ -58,6 +58,13 @@ std::vector<coupling::Point2> pointsFrom(const nlohmann::json& a) {
   for (const auto& q : a) v.push_back({q.at(0).get<double>(), q.at(1).get<double>()});
   return v;
 }
+// The slip surface as summary.json's transition reports it.
+nlohmann::json slipSurfaceJson(const coupling::SlipSurface& slip) {
+  return {{"upper_exit", {slip.points.front().x, slip.points.front().y}},
+          {"lower_exit", {slip.points.back().x, slip.points.back().y}},
+          {"max_depth_m", slip.max_depth},
+          {"length_m", slip.length}};
+}
 nlohmann::json vecJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Vec3 vecFrom(const nlohmann::json& a) { return Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); }
 }  // namespace
@@ -156,14 +163,15 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
                                     ? scene.number("transition.floor_length")
                                     : 3.0 * c.sph->summary["failure"]["slope_height_m"].get<double>();
     t.slope_height = c.sph->summary["failure"]["slope_height_m"].get<double>();
+    // The mobilised soil's mass and momentum: SPH masses are per metre of width in plane strain.
     const double width_factor = slice3d ? 1.0 : t.slice_thickness;
+    for (const std::size_t i : t.slip.mobilised) {
+      t.sph_mass += p.mass[i] * width_factor;
+      t.sph_momentum += p.mass[i] * width_factor * p.velocity[i];
+    }
     if (!fill_grains_) {
       if (!t.slip.found || t.slip.mobilised.empty())
         throw coupling::TransitionError("no slip surface with a mobilised mass above it was found at the failure decision");
-      for (const std::size_t i : t.slip.mobilised) {
-        t.sph_mass += p.mass[i] * width_factor;
-        t.sph_momentum += p.mass[i] * width_factor * p.velocity[i];
-      }
       t.ground = coupling::runoutGround(t.slip, ground, base, ground.xmax() + floor_length);
       c.transition = std::move(t);
       c.summary["transition"] = {{"method", "sph"},
@@ -171,11 +179,7 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
                                  {"mobilised_particles", c.transition->slip.mobilised.size()},
                                  {"region_area_m2", c.transition->region.area()},
                                  {"time_s", c.transition->failure_time},
-                                 {"slip_surface",
-                                  {{"upper_exit", {c.transition->slip.points.front().x, c.transition->slip.points.front().y}},
-                                   {"lower_exit", {c.transition->slip.points.back().x, c.transition->slip.points.back().y}},
-                                   {"max_depth_m", c.transition->slip.max_depth},
-                                   {"length_m", c.transition->slip.length}}}};
+                                 {"slip_surface", slipSurfaceJson(c.transition->slip)}};
       r.particles = c.transition->slip.mobilised.size();
       r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       return r;
@@ -199,11 +203,6 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
     const std::vector<Vec3> v = coupling::interpolateVelocity(cloud, velocity, t.slip.mobilised, 2.0 * h,
                                                               t.fill.grains.position);
     for (std::size_t i = 0; i < v.size(); ++i) t.fill.grains.velocity[i] = v[i];
-    // Mass and momentum on both sides: SPH masses are per metre of width in plane strain.
-    for (const std::size_t i : t.slip.mobilised) {
-      t.sph_mass += p.mass[i] * width_factor;
-      t.sph_momentum += p.mass[i] * width_factor * p.velocity[i];
-    }
     for (std::size_t i = 0; i < t.fill.grains.size(); ++i) {
       t.dem_mass += t.fill.grains.mass[i];
       t.dem_momentum += t.fill.grains.mass[i] * t.fill.grains.velocity[i];
@@ -248,11 +247,7 @@ PhaseRecord TransitionPhase::run(RunContext& c) {
       {"grains_outside_region", t.fill.outside},
       {"fill_steps", t.fill.steps},
       {"time_s", t.failure_time},
-      {"slip_surface",
-       {{"upper_exit", {t.slip.points.front().x, t.slip.points.front().y}},
-        {"lower_exit", {t.slip.points.back().x, t.slip.points.back().y}},
-        {"max_depth_m", t.slip.max_depth},
-        {"length_m", t.slip.length}}}};
+      {"slip_surface", slipSurfaceJson(t.slip)}};
   writeWallsVtp(t.ground, t.slice_thickness, c.dir / "walls.vtp");
   writeRegionVtp(t.region, t.slip, t.slice_thickness, c.dir / "analysis" / "mobilised_region.vtp");
   c.transition = std::move(t);

@@ -22,6 +22,18 @@ double frontOf(const dem::DemParticles& p, std::size_t i) {
   return p.position[i].x() + dem::supportWorld(pose, Vec3::UnitX()).x();
 }
 
+double frontMaterialSpeed(const std::vector<Vec3>& position, const std::vector<Vec3>& velocity,
+                          const std::vector<double>& mass, std::size_t count, std::size_t leading) {
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  const std::size_t k = std::min(count, std::max<std::size_t>(1, leading));
+  std::partial_sort(order.begin(), order.begin() + k, order.end(),
+                    [&](std::size_t a, std::size_t b) { return position[a].x() > position[b].x(); });
+  double m = 0.0, mv = 0.0;
+  for (std::size_t j = 0; j < k; ++j) m += mass[order[j]], mv += mass[order[j]] * velocity[order[j]].norm();
+  return m > 0 ? mv / m : 0.0;
+}
+
 DepositFront depositFront(const dem::DemParticles& p, double gap) {
   std::vector<std::pair<double, double>> spans(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {

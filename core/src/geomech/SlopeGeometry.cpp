@@ -35,9 +35,16 @@ double SlopeGeometry::area() const {
   return a;
 }
 
+namespace {
+// Lattice columns of soil sites from the surface's first x (the right wall sits after the last).
+int latticeColumns(const SlopeGeometry& g, const Discretisation& d) {
+  return static_cast<int>(std::floor((g.xMax() - g.xMin()) / d.spacing + 1e-9));
+}
+}  // namespace
+
 WallPlanes wallPlanes(const SlopeGeometry& g, const Discretisation& d) {
   const double dx = d.spacing;
-  const int nx = static_cast<int>(std::floor((g.xMax() - g.xMin()) / dx + 1e-9));
+  const int nx = latticeColumns(g, d);
   WallPlanes w;
   w.left = g.xMin();
   w.right = g.xMin() + nx * dx;  // the lattice's right edge
@@ -52,8 +59,8 @@ template <class Emit>
 void forEachSite(const SlopeGeometry& g, const Discretisation& d, int dimension, int nz, Emit&& emit) {
   const double dx = d.spacing;
   const int nl = d.boundary_layers;
-  const double x0 = g.xMin(), x1 = g.xMax();
-  const int nx = static_cast<int>(std::floor((x1 - x0) / dx + 1e-9));
+  const double x0 = g.xMin();
+  const int nx = latticeColumns(g, d);
   double ymax = g.base;
   for (const auto& pt : g.surface) ymax = std::max(ymax, pt.second);
   const int ny = static_cast<int>(std::ceil((ymax - g.base) / dx)) + 1;

@@ -97,7 +97,6 @@ void SphSolver::step() {
   walls_->extrapolateVelocity(particles_, *neighbours_);
   equations_->computeStrainRates(particles_, *neighbours_);
   drift(dt);
-  walls_->keepInside(particles_);
   updateStress(dt);
   time_ += dt;
   ++steps_;
@@ -127,6 +126,7 @@ void SphSolver::drift(double dt) {
   const double rho0 = settings_.material.density;
   parallelFor(0, particles_.soilCount(), [&](std::size_t a) {
     particles_.position[a] += dt * particles_.velocity[a];
+    walls_->keepInside(particles_.position[a], particles_.velocity[a]);
     domain_.wrap(particles_.position[a]);
     particles_.density[a] += dt * particles_.density_rate[a];
     if (floor && particles_.density[a] < rho0) particles_.density[a] = rho0;
@@ -195,10 +195,9 @@ void SphSolver::beginStage(Stage s, SolverObserver& observer) {
   stage_start_ = time_;
   quiet_since_ = -1.0;
   model_->setCohesion(stageCohesion(s));
-  if (s == Stage::Runout) {
-    stage_reference_ = particles_.position;  // the failure decision's plastic strain and detector are kept
-  } else if (s != Stage::Gravity) {
-    stage_reference_ = particles_.position;
+  if (s != Stage::Gravity) stage_reference_ = particles_.position;
+  // A run-out keeps the failure decision's plastic strain and detector.
+  if (s == Stage::Failure || s == Stage::Dynamic) {
     // Plastic strain of the (nearly elastic) gravity stage is not part of the failure analysis.
     std::fill(particles_.plastic_strain.begin(), particles_.plastic_strain.end(), 0.0);
     std::fill(particles_.von_mises_plastic_strain.begin(), particles_.von_mises_plastic_strain.end(), 0.0);

@@ -69,19 +69,11 @@ void WallBoundary::extrapolateVelocity(ParticleSet& p, const NeighbourList& neig
   });
 }
 
-std::size_t WallBoundary::keepInside(ParticleSet& p) const {
-  std::size_t put_back = 0;
+void WallBoundary::keepInside(Vec3& x, Vec3& v) const {
   const WallPlanes& w = planes_;
-  for (std::size_t a = 0; a < p.soilCount(); ++a) {
-    Vec3& x = p.position[a];
-    Vec3& v = p.velocity[a];
-    bool moved = false;
-    if (x.y() < w.base) x.y() = w.base, v.y() = std::max(v.y(), 0.0), moved = true;
-    if (x.x() < w.left && x.y() < w.left_top) x.x() = w.left, v.x() = std::max(v.x(), 0.0), moved = true;
-    if (x.x() > w.right && x.y() < w.right_top) x.x() = w.right, v.x() = std::min(v.x(), 0.0), moved = true;
-    put_back += moved ? 1 : 0;
-  }
-  return put_back;
+  if (x.y() < w.base) x.y() = w.base, v.y() = std::max(v.y(), 0.0);
+  if (x.x() < w.left && x.y() < w.left_top) x.x() = w.left, v.x() = std::max(v.x(), 0.0);
+  if (x.x() > w.right && x.y() < w.right_top) x.x() = w.right, v.x() = std::min(v.x(), 0.0);
 }
 
 }  // namespace landslide

@@ -48,6 +48,14 @@ struct DepositBody {
 DepositMeasures measureDeposit(const std::vector<DepositBody>& bodies, const RunoutGround& ground,
                                const Point2& crown, double slice, double bin);
 
+// The speed of a run-out's front: the mass-weighted mean speed of the `leading` bodies furthest in +x
+// among the first `count` of `position`/`velocity`/`mass` (at least one). The gap-rule front jumps when a
+// body joins or leaves the continuous mass, so its time derivative is no speed; the front material's own
+// speed is what the paper quotes (Figure 6a). The DEM run-out takes 5% of its grains, the SPH run-out 5%
+// of its mobilised particles.
+double frontMaterialSpeed(const std::vector<Vec3>& position, const std::vector<Vec3>& velocity,
+                          const std::vector<double>& mass, std::size_t count, std::size_t leading);
+
 double topOf(const dem::DemParticles& p, std::size_t i);
 // The highest grain top (0 without grains): a bed's or a column's height above y = 0.
 double highestTop(const dem::DemParticles& p);

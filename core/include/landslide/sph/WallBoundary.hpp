@@ -22,8 +22,9 @@ class WallBoundary {
   // stress-free sheet of soil (a c = 0 front hitting a wall) does not build up: such a particle would
   // pass through the wall, most easily at a corner. A soil particle that crossed a wall plane within the
   // wall's height is put back on the plane and its velocity into the wall removed (a perfectly
-  // inelastic wall), so the soil stays in at any speed. Returns how many were put back.
-  std::size_t keepInside(ParticleSet& p) const;
+  // inelastic wall), so the soil stays in at any speed. One soil particle's position and velocity;
+  // the solver calls it in its drift.
+  void keepInside(Vec3& x, Vec3& v) const;
 
  private:
   // Kernel-weighted sums over the soil neighbours of every wall particle.
