@@ -12,3 +12,7 @@ target_link_libraries(bench_dem_throughput PRIVATE Landslide::core)
 find_package(CGAL REQUIRED)
 add_executable(bench_cgal_comparison CgalComparison.cpp)
 target_link_libraries(bench_cgal_comparison PRIVATE Landslide::core CGAL::CGAL)
+
+# The bed that bench/liggghts_side_by_side.sh runs in both codes with the same values.
+add_executable(bench_dem_bed DemBed.cpp)
+target_link_libraries(bench_dem_bed PRIVATE Landslide::core)

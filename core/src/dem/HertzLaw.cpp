@@ -22,7 +22,7 @@ double HertzLaw::force(double d, double rate, const PairProperties& p) const {
 double HertzLaw::stiffness(double d, const PairProperties& p) const { return 1.5 * hertzK(p) * std::sqrt(d); }
 
 double HertzLaw::elasticEnergy(double d, const PairProperties& p) const {
-  return 0.4 * hertzK(p) * std::pow(d, 2.5);
+  return 0.4 * hertzK(p) * d * d * std::sqrt(d);  // d^2.5 without pow: this runs for every contact
 }
 
 double HertzLaw::collisionTime(const PairProperties& p, double v) const {

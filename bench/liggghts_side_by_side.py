@@ -1,0 +1,178 @@
+#!/usr/bin/python3
+"""Our DEM and LIGGGHTS (Debian package `liggghts`, 3.8) on the same bed of spheres, side by side.
+
+    bench/liggghts_side_by_side.py [OUT] [--steps N] [--repeat R] [--build DIR]
+
+Writes the LIGGGHTS input from the same values as `bench_dem_bed` (size, density, Young's modulus,
+Poisson's ratio, restitution, friction, time step, skin, steps), runs both one after the other on 1 core
+and on 2 (our 2 OpenMP threads against LIGGGHTS on 2 MPI ranks), each case alone, and writes
+OUT/liggghts_side_by_side.json (default OUT: bench/results) with, per case and core count,
+ours_wall_s, liggghts_wall_s, ratio (ours / LIGGGHTS), particles, steps, contacts_per_particle and the
+bed's centre-of-mass and top heights of each (the physical cross-check), and the machine.
+Two regimes: `dense` (simple-cubic pitch 0.995 d, every grain in contact) and `loose` (pitch 1.02 d: a
+column collapsing onto the floor, few contacts). Both codes use Hertz with Mindlin's tangential spring,
+dt 1e-5 s, a floor and two side walls, periodic in z. Never part of CI.
+"""
+import json
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+BED = {"nx": 50, "ny": 20, "nz": 20, "diameter": 0.01, "density": 2500.0, "youngs": 5e7, "poisson": 0.3,
+       "restitution": 0.5, "friction": 0.5, "dt": 1e-5, "skin": 0.0015, "warmup": 20}
+CASES = {"dense": 0.995, "loose": 1.02}
+
+LIGGGHTS_INPUT = """# Written by bench/liggghts_side_by_side.py from the values of bench_dem_bed
+atom_style granular
+atom_modify map array
+boundary f f p
+newton off
+communicate single vel yes
+units si
+# split along x, the bed's long side (the box is tall: an automatic grid splits along y, leaving one rank empty)
+processors * 1 1
+variable a equal {pitch_length!r}
+region domain block 0 {lx!r} 0 {ly!r} 0 {lz!r} units box
+create_box 1 domain
+neighbor {skin!r} bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype {youngs!r}
+fix m2 all property/global poissonsRatio peratomtype {poisson!r}
+fix m3 all property/global coefficientRestitution peratomtypepair 1 {restitution!r}
+fix m4 all property/global coefficientFriction peratomtypepair 1 {friction!r}
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep {dt!r}
+fix gravi all gravity 9.81 vector 0.0 -1.0 0.0
+fix floor all wall/gran model hertz tangential history primitive type 1 yplane 0.0
+fix left all wall/gran model hertz tangential history primitive type 1 xplane 0.0
+fix right all wall/gran model hertz tangential history primitive type 1 xplane {lx!r}
+lattice sc {pitch_length!r} origin 0.5 0.5 0.5
+region bed block 0 {lx!r} 0 {bed_height!r} 0 {lz!r} units box
+create_atoms 1 region bed
+set atom * diameter {diameter!r} density {density!r}
+fix integr all nve/sphere
+compute cn all contact/atom
+compute sumcn all reduce sum c_cn
+variable ycom equal xcm(all,y)
+variable ytop equal bound(all,ymax)+{radius!r}
+thermo_style custom step atoms c_sumcn v_ycom v_ytop
+thermo {steps}
+thermo_modify lost ignore norm no
+run {warmup}
+run {steps}
+"""
+
+
+def machine():
+    cpu = ""
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True).stdout.strip()
+    gxx = subprocess.run(["g++", "--version"], capture_output=True, text=True).stdout.splitlines()[:1]
+    lig = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "liggghts"], capture_output=True, text=True).stdout
+    return {"cores": os.cpu_count(), "cpu": cpu, "compiler": gxx[0] if gxx else "", "flags": "Release (-O3)",
+            "commit": commit, "liggghts_package": lig, "platform": platform.platform()}
+
+
+def run_ours(build, pitch, steps, threads):
+    args = [str(build / "bin" / "bench_dem_bed"), "--pitch", str(pitch), "--steps", str(steps)]
+    for k, v in BED.items():
+        args += ["--" + k, repr(v)]
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_PROC_BIND="true")
+    out = subprocess.run(args, capture_output=True, text=True, env=env, check=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def run_liggghts(work, pitch, steps, ranks):
+    a = pitch * BED["diameter"]
+    values = dict(BED, pitch_length=a, lx=BED["nx"] * a, ly=1.0, lz=BED["nz"] * a, bed_height=BED["ny"] * a,
+                  radius=0.5 * BED["diameter"], steps=steps)
+    work.mkdir(parents=True, exist_ok=True)
+    text = LIGGGHTS_INPUT.format(**values)
+    (work / "in.bed").write_text(text)
+    cmd = ["liggghts", "-in", "in.bed", "-log", "log.liggghts"]
+    if ranks > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    out = subprocess.run(cmd, capture_output=True, text=True, cwd=work, env=env, check=True).stdout
+    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out)
+    wall, procs, nsteps, atoms = loops[-1]
+    rows = [l.split() for l in out.splitlines() if re.match(r"^\s*\d+\s+\d+\s+[0-9.eE+-]+\s+[0-9.eE+-]+\s+", l)]
+    last = rows[-1]
+    n = float(atoms)
+    return {"code": "liggghts", "ranks": int(procs), "particles": n, "steps": int(nsteps), "wall_s": float(wall),
+            "particle_steps_per_second": n * int(nsteps) / float(wall), "contacts_per_particle": float(last[2]) / n,
+            "centre_of_mass_height_m": float(last[3]), "top_height_m": float(last[4]), "input": text}
+
+
+def main():
+    argv = sys.argv[1:]
+    out_dir, steps, repeat, build = ROOT / "bench" / "results", 1000, 1, ROOT / "build"
+    while argv:
+        a = argv.pop(0)
+        if a == "--steps":
+            steps = int(argv.pop(0))
+        elif a == "--repeat":
+            repeat = int(argv.pop(0))
+        elif a == "--build":
+            build = Path(argv.pop(0))
+        else:
+            out_dir = Path(a)
+    if shutil.which("liggghts") is None:
+        sys.exit("error: liggghts is not installed (apt-get install liggghts); nothing was written")
+    if not (build / "bin" / "bench_dem_bed").exists():
+        sys.exit(f"error: {build}/bin/bench_dem_bed is missing (bash scripts/build.sh); nothing was written")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix="liggghts_side_by_side_"))
+    results = []
+    for run, case, pitch, cores in [(r, c, p, k) for r in range(repeat) for c, p in CASES.items() for k in (1, 2)]:
+        if True:
+            ours = run_ours(build, pitch, steps, cores)
+            lig = run_liggghts(work / f"{case}_{cores}", pitch, steps, cores)
+            row = {"run": run, "case": case, "pitch_over_diameter": pitch, "cores": cores, "ours_threads": cores,
+                   "liggghts_ranks": cores, "particles": ours["particles"], "steps": steps,
+                   "ours_wall_s": ours["wall_s"], "liggghts_wall_s": lig["wall_s"],
+                   "ratio": ours["wall_s"] / lig["wall_s"],
+                   "ours_particle_steps_per_second": ours["particle_steps_per_second"],
+                   "liggghts_particle_steps_per_second": lig["particle_steps_per_second"],
+                   "ours_contacts_per_particle": ours["contacts_per_particle"],
+                   "liggghts_contacts_per_particle": lig["contacts_per_particle"],
+                   "ours_centre_of_mass_height_m": ours["centre_of_mass_height_m"],
+                   "liggghts_centre_of_mass_height_m": lig["centre_of_mass_height_m"],
+                   "ours_top_height_m": ours["top_height_m"], "liggghts_top_height_m": lig["top_height_m"],
+                   "ours_peak_rss_mib": ours["peak_rss_mib"], "liggghts_input": lig["input"]}
+            results.append(row)
+            print(f"{case:6s} {cores} core(s): ours {ours['wall_s']:.2f} s ({ours['particle_steps_per_second']/1e6:.2f} M/s, "
+                  f"{ours['contacts_per_particle']:.2f} contacts, com {ours['centre_of_mass_height_m']:.5f} m), "
+                  f"LIGGGHTS {lig['wall_s']:.2f} s ({lig['particle_steps_per_second']/1e6:.2f} M/s, "
+                  f"{lig['contacts_per_particle']:.2f} contacts, com {lig['centre_of_mass_height_m']:.5f} m), "
+                  f"ours/LIGGGHTS {row['ratio']:.2f}", flush=True)
+    shutil.rmtree(work, ignore_errors=True)
+    ranges = {}
+    for row in results:
+        key = f"{row['case']}_{row['cores']}_cores"
+        lo, hi = ranges.get(key, (row["ratio"], row["ratio"]))
+        ranges[key] = (min(lo, row["ratio"]), max(hi, row["ratio"]))
+    doc = {"bench": "liggghts_side_by_side", "bed": BED, "cases": CASES, "steps": steps, "repeat": repeat,
+           "machine": machine(), "ratio_range": {k: {"min": lo, "max": hi} for k, (lo, hi) in ranges.items()},
+           "results": results}
+    (out_dir / "liggghts_side_by_side.json").write_text(json.dumps(doc, indent=2) + "\n")
+    print(f"wrote {out_dir / 'liggghts_side_by_side.json'}")
+
+
+if __name__ == "__main__":
+    main()
