@@ -53,7 +53,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 if(HDF5_IS_PARALLEL)
   find_package(MPI REQUIRED COMPONENTS C)  # parallel HDF5's headers include mpi.h
 endif()
-add_library(landslide_io io/src/Checkpoint.cpp io/src/DemCheckpoint.cpp io/src/Hdf5File.cpp)
+add_library(landslide_io io/src/Checkpoint.cpp io/src/DemStateIo.cpp io/src/Hdf5File.cpp)
 add_library(Landslide::io ALIAS landslide_io)
 target_include_directories(landslide_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io/include)
 target_include_directories(landslide_io SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})

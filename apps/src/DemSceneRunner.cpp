@@ -23,7 +23,7 @@
 #include "landslide/coupling/GrainFill.hpp"
 #include "landslide/coupling/HeapMeasures.hpp"
 #include "landslide/dem/ContactGeometry.hpp"
-#include "landslide/io/DemCheckpoint.hpp"
+#include "landslide/io/Checkpoint.hpp"
 
 namespace fs = std::filesystem;
 
@@ -94,13 +94,16 @@ class DemRecorder {
       shapes_pvd_.add(s.time(), std::string("dem_shapes/") + name);
     }
     ++count_;
-    io::DemCheckpoint c;
-    c.state = s.state();
-    c.state.progress = progress_;
+    // The one checkpoint format: a DEM set-up's is its phase's DEM state, without an SPH state.
+    io::Checkpoint c;
+    c.pipeline.emplace();
+    c.pipeline->dem = s.state();
+    c.pipeline->dem.progress = progress_;
+    c.pipeline->phase = progress_.phase;
     c.scene_yaml = scene_yaml_;
     c.software_version = versionString();
-    io::writeDemCheckpoint(dir_ / "checkpoint.h5", c);
-    last_good_ = std::move(c.state);
+    io::writeCheckpoint(dir_ / "checkpoint.h5", c);
+    last_good_ = std::move(c.pipeline->dem);
   }
   void writeHistory() const {
     writeFileAtomically(dir_ / "history.csv",

@@ -38,7 +38,7 @@ void RunRecorder::snapshot(const SphSolver& solver) {
 
 void RunRecorder::writeCheckpoint(const SphSolver& solver, const std::filesystem::path& path) const {
   io::Checkpoint c;
-  c.state = solver.state();
+  c.sph = solver.state();
   c.scene_yaml = scene_yaml_;
   c.software_version = versionString();
   io::writeCheckpoint(path, c);

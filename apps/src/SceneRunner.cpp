@@ -18,7 +18,6 @@
 #include "landslide/coupling/HeapMeasures.hpp"
 #include "landslide/sph/SphSolver.hpp"
 #include "landslide/io/Checkpoint.hpp"
-#include "landslide/io/DemCheckpoint.hpp"
 
 namespace fs = std::filesystem;
 
@@ -151,19 +150,18 @@ bool refuseOutputDirectory(const fs::path& dir, bool force) {
 }
 
 RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::string>& sets) {
-  if (io::checkpointKind(checkpoint) == io::CheckpointKind::Dem) {
-    io::DemCheckpoint c = io::readDemCheckpoint(checkpoint);
-    RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::nullopt, std::move(c.state),
-                    std::nullopt};
+  io::Checkpoint c = io::readCheckpoint(checkpoint);
+  if (!c.sph) {  // a DEM run's: its phase's DEM state only
+    RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::nullopt,
+                    std::move(c.pipeline->dem), std::nullopt};
     if (!isDemScene(in.scene))
       throw io::CheckpointError(checkpoint + ": a DEM checkpoint, but the scene (with --set) is not solver: dem");
     return in;
   }
-  io::Checkpoint c = io::readCheckpoint(checkpoint);
-  if (c.state.stage == "runout")
+  if (c.sph->stage == "runout")
     throw io::CheckpointError(checkpoint + ": written in the SPH run-out stage (runout.method: sph), which cannot be "
                               "resumed yet; restart from the run's checkpoint_gravity.h5, or run again");
-  RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.state), std::nullopt,
+  RestartInput in{Scene::parse(c.scene_yaml, checkpoint + " (scene)", sets), std::move(c.sph), std::nullopt,
                   std::move(c.pipeline)};
   if (isDemScene(in.scene))
     throw io::CheckpointError(checkpoint + ": an SPH checkpoint, but the scene (with --set) is solver: dem");

@@ -52,7 +52,11 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
   std::string gravity_file;
   if (!o.restart.empty()) {
     try {
-      gravity = io::readCheckpoint(o.restart).state;
+      io::Checkpoint c = io::readCheckpoint(o.restart);
+      if (!c.sph)
+        throw io::CheckpointError(o.restart + ": a DEM checkpoint (no SPH state); a strength search restarts from "
+                                  "an SPH run's checkpoint_gravity.h5");
+      gravity = std::move(c.sph);
     } catch (const io::CheckpointError& e) {
       std::cerr << "error: --restart " << e.what() << "\nlandslide: nothing was written\n";
       return kExitBadInput;
@@ -77,7 +81,7 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
       return kExitRunFailed;
     }
     gravity_file = (dir / "gravity" / "checkpoint_gravity.h5").string();
-    gravity = io::readCheckpoint(gravity_file).state;
+    gravity = io::readCheckpoint(gravity_file).sph;
     std::cerr << "landslide " << kind << ": stage 1 reached equilibrium at t = "
               << r.summary["equilibrium_time_s"] << " s in " << r.summary["wall_time_s"].get<double>() << " s\n";
   }

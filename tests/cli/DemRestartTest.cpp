@@ -8,7 +8,7 @@
 
 #include "BadCheckpointFixture.hpp"
 #include "CommandRunner.hpp"
-#include "landslide/io/DemCheckpoint.hpp"
+#include "landslide/io/Checkpoint.hpp"
 
 using namespace landslide::testing;
 namespace fs = std::filesystem;
@@ -36,17 +36,21 @@ TEST(DemRestart, RestartedMidRunoutMatchesUnbrokenRun) {
   ASSERT_EQ(runLandslide("run " + kColumn + " --out " + (dir / "first").string() + kSmall + " --set time.end=0.6", dir)
                 .status,
             0);
-  const auto first = landslide::io::readDemCheckpoint(dir / "first" / "checkpoint.h5");
-  EXPECT_EQ(first.state.progress.phase, "runout");
-  EXPECT_GT(first.state.pair_contacts.size(), 100u) << "a restart in the middle of a dense flow";
+  // The one checkpoint format: a DEM set-up's holds its phase's DEM state and no SPH state.
+  const auto first = landslide::io::readCheckpoint(dir / "first" / "checkpoint.h5");
+  EXPECT_FALSE(first.sph.has_value());
+  ASSERT_TRUE(first.pipeline.has_value());
+  EXPECT_EQ(first.pipeline->phase, "runout");
+  EXPECT_EQ(first.pipeline->dem.progress.phase, "runout");
+  EXPECT_GT(first.pipeline->dem.pair_contacts.size(), 100u) << "a restart in the middle of a dense flow";
   // ... and continued from its checkpoint to the same end.
   const auto r = runLandslide("run --restart " + (dir / "first" / "checkpoint.h5").string() + " --out " +
                                   (dir / "second").string() + " --quiet --set time.end=0.8",
                               dir);
   ASSERT_EQ(r.status, 0) << r.err;
 
-  const auto whole = landslide::io::readDemCheckpoint(dir / "whole" / "checkpoint.h5").state;
-  const auto second = landslide::io::readDemCheckpoint(dir / "second" / "checkpoint.h5").state;
+  const auto whole = landslide::io::readCheckpoint(dir / "whole" / "checkpoint.h5").pipeline->dem;
+  const auto second = landslide::io::readCheckpoint(dir / "second" / "checkpoint.h5").pipeline->dem;
   EXPECT_EQ(whole.step, second.step);
   ASSERT_EQ(whole.position.size(), second.position.size());
   // The same arithmetic in the same order, from the same contact histories: equal to round-off
@@ -82,19 +86,19 @@ TEST(DemRestart, GuardFailureLeavesACheckpointOfTheLastGoodStateToGoOnFrom) {
   ASSERT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find("checkpoint.h5"), std::string::npos) << r.err;
   const auto s = nlohmann::json::parse(readAll(dir / "failed" / "summary.json"));
-  const auto c = landslide::io::readDemCheckpoint(dir / "failed" / "checkpoint.h5");
+  const auto c = landslide::io::readCheckpoint(dir / "failed" / "checkpoint.h5").pipeline->dem;
   // The checkpoint is the state of the last snapshot, and the summary reports that state.
-  EXPECT_NEAR(s["simulated_time_s"].get<double>(), c.state.time, 1e-15);
+  EXPECT_NEAR(s["simulated_time_s"].get<double>(), c.time, 1e-15);
   const std::string pvd = readAll(dir / "failed" / "dem.pvd");
   const auto at = pvd.rfind("timestep=\"");
   ASSERT_NE(at, std::string::npos);
-  EXPECT_NEAR(std::stod(pvd.substr(at + 10)), c.state.time, 1e-9);
+  EXPECT_NEAR(std::stod(pvd.substr(at + 10)), c.time, 1e-9);
   // ... taken after the start and before the step that failed (the message says when that was).
   const auto when = r.err.find(", t = ");
   ASSERT_NE(when, std::string::npos) << r.err;
   const double t_fail = std::stod(r.err.substr(when + 6));
-  EXPECT_GT(c.state.time, 0.0);
-  EXPECT_LT(c.state.time, t_fail);
+  EXPECT_GT(c.time, 0.0);
+  EXPECT_LT(c.time, t_fail);
   // With the bound back at its default the run goes on from there.
   const auto g = runLandslide("run --restart " + (dir / "failed" / "checkpoint.h5").string() + " --out " +
                                   (dir / "continued").string() +
@@ -102,8 +106,36 @@ TEST(DemRestart, GuardFailureLeavesACheckpointOfTheLastGoodStateToGoOnFrom) {
                               dir);
   ASSERT_EQ(g.status, 0) << g.err;
   const auto t = nlohmann::json::parse(readAll(dir / "continued" / "summary.json"));
-  EXPECT_NEAR(t["restarted_from"]["time_s"].get<double>(), c.state.time, 1e-15);
+  EXPECT_NEAR(t["restarted_from"]["time_s"].get<double>(), c.time, 1e-15);
   EXPECT_GT(t["steps"].get<int>(), 0);
+  fs::remove_all(dir);
+}
+
+TEST(DemRestart, EarlierDemFormatStillRestarts) {
+  // A DEM run's checkpoint in the format DEM runs wrote before the one checkpoint format
+  // (data/reference/README.md): it reads as a phase's DEM state and the run goes on from it.
+  const fs::path file = fs::path(LANDSLIDE_SOURCE_DIR) / "data/reference/checkpoints/dem_column_format1.h5";
+  const auto c = landslide::io::readCheckpoint(file);
+  EXPECT_FALSE(c.sph.has_value());
+  ASSERT_TRUE(c.pipeline.has_value());
+  // What the run that wrote it reported (its summary.json): 96 spheres in the run-out at t = 0.020 s.
+  EXPECT_EQ(c.pipeline->phase, "runout");
+  EXPECT_NEAR(c.pipeline->dem.time, 0.02, 1e-4);
+  EXPECT_EQ(c.pipeline->dem.position.size(), 96u);
+  const fs::path dir = freshScratch("dem_format1");
+  const auto r = runLandslide("run --restart " + file.string() + " --out " + (dir / "go_on").string() +
+                                  " --quiet --set time.end=0.03",
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(readAll(dir / "go_on" / "summary.json"));
+  EXPECT_NEAR(s["restarted_from"]["time_s"].get<double>(), c.pipeline->dem.time, 1e-15);
+  EXPECT_GT(s["simulated_time_s"].get<double>(), 0.0299);
+  // What it writes is the one format: the same grains, now in the pipeline group.
+  const auto w = landslide::io::readCheckpoint(dir / "go_on" / "checkpoint.h5");
+  EXPECT_FALSE(w.sph.has_value());
+  ASSERT_TRUE(w.pipeline.has_value());
+  EXPECT_EQ(w.pipeline->dem.position.size(), c.pipeline->dem.position.size());
+  EXPECT_EQ(w.format_version, landslide::io::kCheckpointFormatVersion);
   fs::remove_all(dir);
 }
 
@@ -132,9 +164,9 @@ TEST_F(BadDemCheckpoint, SphSceneIsRefused) {
 TEST_F(BadDemCheckpoint, TruncatedIsRefused) { expectTruncatedCopyRejected(); }
 
 TEST_F(BadDemCheckpoint, OtherFormatVersionIsRefused) {
-  auto c = landslide::io::readDemCheckpoint(good_);
+  auto c = landslide::io::readCheckpoint(good_);
   c.format_version = 99;
-  landslide::io::writeDemCheckpoint(dir_ / "future.h5", c);
+  landslide::io::writeCheckpoint(dir_ / "future.h5", c);
   expectRejected(restartFrom(dir_ / "future.h5"), "format version 99");
 }
 

@@ -22,9 +22,10 @@ TEST(NumericalFailure, StopsWithWhatWhereWhenAndKeepsTheLastGoodState) {
   const auto summary = nlohmann::json::parse(readAll(dir / "run" / "summary.json"));
   EXPECT_EQ(summary["status"], "numerical_failure");
   const auto c = landslide::io::readCheckpoint(dir / "run" / "checkpoint.h5");
-  for (const auto& x : c.state.position) ASSERT_TRUE(x.allFinite());
-  for (const auto& s : c.state.stress) ASSERT_TRUE(s.allFinite());
-  EXPECT_LT(c.state.time, summary["simulated_time_s"].get<double>() + 1e-12);
+  ASSERT_TRUE(c.sph.has_value());
+  for (const auto& x : c.sph->position) ASSERT_TRUE(x.allFinite());
+  for (const auto& s : c.sph->stress) ASSERT_TRUE(s.allFinite());
+  EXPECT_LT(c.sph->time, summary["simulated_time_s"].get<double>() + 1e-12);
   // The last good state continues: restarted with the same soft soil it breaks down again (exit 1);
   // with the cause changed (the reference soil's E = 200 MPa) it runs on from that state (exit 0).
   const auto again = runLandslide("run --restart " + (dir / "run" / "checkpoint.h5").string() + " --quiet --out " +
@@ -37,7 +38,7 @@ TEST(NumericalFailure, StopsWithWhatWhereWhenAndKeepsTheLastGoodState) {
   ASSERT_EQ(stiffer.status, 0) << stiffer.err;
   const auto s2 = nlohmann::json::parse(readAll(dir / "stiffer" / "summary.json"));
   EXPECT_EQ(s2["status"], "completed");
-  EXPECT_NEAR(s2["restarted_from"]["time_s"].get<double>(), c.state.time, 1e-12);  // from the last good state
+  EXPECT_NEAR(s2["restarted_from"]["time_s"].get<double>(), c.sph->time, 1e-12);  // from the last good state
   EXPECT_GT(s2["simulated_time_s"].get<double>(), 1.5 - 1e-3);
   fs::remove_all(dir);
 }

@@ -39,14 +39,15 @@ TEST(Restart, RestartedRunMatchesUnbrokenRun) {
 
   const auto whole = landslide::io::readCheckpoint(dir / "whole" / "checkpoint.h5");
   const auto second = landslide::io::readCheckpoint(dir / "second" / "checkpoint.h5");
-  EXPECT_EQ(whole.state.step, second.state.step);
-  EXPECT_NEAR(whole.state.time, second.state.time, 1e-12);
+  ASSERT_TRUE(whole.sph.has_value() && second.sph.has_value());
+  EXPECT_EQ(whole.sph->step, second.sph->step);
+  EXPECT_NEAR(whole.sph->time, second.sph->time, 1e-12);
   // The same arithmetic in the same order: identical to round-off (1e-12 m on positions of ~10 m).
-  EXPECT_LT(maxDifference(whole.state.position, second.state.position), 1e-12);
-  EXPECT_LT(maxDifference(whole.state.velocity, second.state.velocity), 1e-12);
+  EXPECT_LT(maxDifference(whole.sph->position, second.sph->position), 1e-12);
+  EXPECT_LT(maxDifference(whole.sph->velocity, second.sph->velocity), 1e-12);
   double ds = 0.0;
-  for (std::size_t i = 0; i < whole.state.stress.size(); ++i)
-    ds = std::max(ds, (whole.state.stress[i] - second.state.stress[i]).cwiseAbs().maxCoeff());
+  for (std::size_t i = 0; i < whole.sph->stress.size(); ++i)
+    ds = std::max(ds, (whole.sph->stress[i] - second.sph->stress[i]).cwiseAbs().maxCoeff());
   EXPECT_LT(ds, 1e-6) << "Pa, on stresses of ~2e5 Pa";
 
   const auto a = nlohmann::json::parse(readAll(dir / "whole" / "summary.json"));

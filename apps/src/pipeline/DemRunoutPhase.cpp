@@ -120,7 +120,7 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
   try {
     if (resume) {
       checkpoint.emplace();
-      checkpoint->state = *c.setup.restart;
+      checkpoint->sph = *c.setup.restart;
     } else {
       checkpoint = io::readCheckpoint(c.dir / "checkpoint.h5");
     }

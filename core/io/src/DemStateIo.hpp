@@ -1,6 +1,7 @@
 #pragma once
 // A DEM state (grains, contact histories, clock, walls, driver progress) as datasets under one HDF5
-// location: the root of a DEM checkpoint, or a group of a landslide checkpoint (private to landslide_io).
+// location: a group of a checkpoint, or the root of the DEM runs' earlier own format (private to
+// landslide_io).
 #include <hdf5.h>
 
 #include <filesystem>

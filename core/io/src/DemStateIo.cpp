@@ -1,7 +1,7 @@
-#include "landslide/io/DemCheckpoint.hpp"
-
 #include "DemStateIo.hpp"
+
 #include "Hdf5File.hpp"
+#include "landslide/io/Checkpoint.hpp"
 
 namespace landslide::io {
 
@@ -163,31 +163,5 @@ dem::DemState readDemState(hid_t f, const std::filesystem::path& path) {
 }
 
 }  // namespace detail
-
-void writeDemCheckpoint(const std::filesystem::path& path, const DemCheckpoint& c) {
-  writeFileImage(path, [&](hid_t f) {
-    writeString(f, "format", kDemCheckpointFormatName);
-    writeScalar(f, "format_version", H5T_NATIVE_INT, c.format_version);
-    writeString(f, "software_version", c.software_version);
-    writeString(f, "scene", c.scene_yaml);
-    writeDemState(f, c.state);
-  });
-}
-
-DemCheckpoint readDemCheckpoint(const std::filesystem::path& path) {
-  const OpenedCheckpoint opened = openCheckpoint(path);
-  if (opened.format != kDemCheckpointFormatName)
-    throw CheckpointError(path.string() + ": not a DEM checkpoint (format '" + opened.format + "')");
-  const hid_t f = opened.file.get();
-  DemCheckpoint c;
-  c.format_version = readScalar<int>(f, path, "format_version", H5T_NATIVE_INT);
-  if (c.format_version != kDemCheckpointFormatVersion)
-    throw CheckpointError(path.string() + ": DEM checkpoint format version " + std::to_string(c.format_version) +
-                          ", this landslide reads version " + std::to_string(kDemCheckpointFormatVersion));
-  c.software_version = readString(f, path, "software_version");
-  c.scene_yaml = readString(f, path, "scene");
-  c.state = readDemState(f, path);
-  return c;
-}
 
 }  // namespace landslide::io
