@@ -23,9 +23,13 @@ struct Domain {
   bool anyMovedFurtherThan(const std::vector<Vec3>& now, const std::vector<Vec3>& then, double distance) const {
     if (now.size() != then.size()) return true;
     const double limit2 = distance * distance;
-    for (std::size_t i = 0; i < now.size(); ++i)
-      if (separation(now[i], then[i]).squaredNorm() > limit2) return true;
-    return false;
+    const long long n = static_cast<long long>(now.size());
+    bool moved = false;
+    // Every step, over every particle: in parallel (a serial pass was a few % of a DEM step).
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+    for (long long i = 0; i < n; ++i)
+      if (separation(now[i], then[i]).squaredNorm() > limit2) moved = true;
+    return moved;
   }
   // Maps a position back into [0, width) in z.
   void wrap(Vec3& x) const {

@@ -386,14 +386,23 @@ void DemSolver::guard() const {
       << " m, velocity " << p.velocity[i].transpose() << " m/s), step " << step_ << ", t = " << time_ << " s";
     throw NumericalFailure(m.str());
   };
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!p.position[i].allFinite() || !p.velocity[i].allFinite() || !p.angular_momentum[i].allFinite() ||
-        !p.orientation[i].coeffs().allFinite())
-      fail(i, "NaN or Inf in the particle state");
-    const Vec3& x = p.position[i];
+  auto finite = [&](std::size_t i) {
+    return p.position[i].allFinite() && p.velocity[i].allFinite() && p.angular_momentum[i].allFinite() &&
+           p.orientation[i].coeffs().allFinite();
+  };
+  auto inside = [&](std::size_t i) {
     for (int d = 0; d < (settings_.periodic_z ? 2 : 3); ++d)
-      if (x[d] < settings_.box_lower[d] || x[d] > settings_.box_upper[d]) fail(i, "particle left the domain box");
-  }
+      if (p.position[i][d] < settings_.box_lower[d] || p.position[i][d] > settings_.box_upper[d]) return false;
+    return true;
+  };
+  // The first particle that fails, found in parallel (this runs every step), reported as a serial scan
+  // would report it.
+  const long long n = static_cast<long long>(p.size());
+  long long first = n;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (long long i = 0; i < n; ++i)
+    if (i < first && !(finite(i) && inside(i))) first = i;
+  if (first < n) fail(first, finite(first) ? "particle left the domain box" : "NaN or Inf in the particle state");
   if (diagnostics_.max_overlap_ratio > settings_.max_overlap_ratio) {
     std::ostringstream m;
     m << "DEM: contact overlap " << diagnostics_.max_overlap_ratio << " of the smaller radius exceeds the bound "
@@ -420,8 +429,11 @@ void DemSolver::updateRest() {
 }
 
 double DemSolver::kineticEnergy() const {
+  // Each grain's energy in parallel, summed in index order: the serial sum, bit for bit.
+  kinetic_scratch_.resize(particles_.size());
+  parallelFor(0, particles_.size(), [&](std::size_t i) { kinetic_scratch_[i] = particles_.kineticEnergy(i); });
   double e = 0.0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) e += particles_.kineticEnergy(i);
+  for (double k : kinetic_scratch_) e += k;
   return e;
 }
 

@@ -148,6 +148,7 @@ class DemSolver {
   std::vector<Record> pair_records_, wall_records_;
   std::vector<Record> spare_pair_records_, spare_wall_records_;  // last step's, reused as buffers
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
+  mutable std::vector<double> kinetic_scratch_;  // kineticEnergy()'s per-grain terms
   std::vector<Vec3> pairs_built_at_;  // positions when pairs_ was built; empty: stale
   double pairs_skin_ = 0.0;
   std::uint64_t pair_rebuilds_ = 0;
