@@ -54,7 +54,7 @@ int runCommand(const RunOptions& o) {
 
   RunOutcome r;
   try {
-    r = isLandslideScene(*scene) ? runLandslide(*scene, dir, setup) : runScene(*scene, dir, setup);
+    r = runScene(*scene, dir, setup);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: --restart " << o.restart << ": " << e.what() << "\nlandslide: nothing was written\n";
     return kExitBadInput;
@@ -71,7 +71,12 @@ int runCommand(const RunOptions& o) {
         std::cerr << "landslide: phase " << ph["name"].get<std::string>() << ": " << ph["status"].get<std::string>()
                   << ", t = " << ph["start_time_s"].get<double>() << " to " << ph["end_time_s"].get<double>()
                   << " s, " << ph["wall_time_s"].get<double>() << " s wall, " << ph["particles"] << " particles\n";
-      std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s\n";
+      std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s";
+      // One solver's run: its throughput (a landslide's phases each report their own).
+      if (summary.value("pipeline", "") != "landslide" && summary.contains("particle_steps_per_second"))
+        std::cerr << " (" << summary["steps"] << " steps, " << summary["particle_steps_per_second"].get<double>()
+                  << " particle-steps/s)";
+      std::cerr << "\n";
     } else {
       std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s (" << summary["steps"]
                 << " steps, " << summary["particle_steps_per_second"].get<double>() << " particle-steps/s)\n";

@@ -14,6 +14,7 @@
 #include "ProgressReporter.hpp"
 #include "RunAnalysis.hpp"
 #include "RunRecorder.hpp"
+#include "pipeline/LandslidePipeline.hpp"
 #include "landslide/coupling/DepositMeasures.hpp"
 #include "landslide/coupling/HeapMeasures.hpp"
 #include "landslide/sph/SphSolver.hpp"
@@ -173,7 +174,10 @@ RestartInput loadRestart(const std::string& checkpoint, const std::vector<std::s
 }
 
 RunOutcome runScene(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
-  if (isDemScene(scene)) return runDemScene(scene, dir, setup);
+  return isDemScene(scene) ? runDemScene(scene, dir, setup) : runSphPipeline(scene, dir, setup);
+}
+
+RunOutcome runSphScene(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
   const SolverSettings settings = scene.solverSettings();
   SphSolver solver(settings);
   if (setup.restart) solver.restore(*setup.restart);  // throws before anything is written

@@ -40,9 +40,16 @@ struct RunOutcome {
   double runout_front_speed_max = 0.0, runout_front_speed_initial = 0.0;  // m/s, the DEM's front rule
 };
 
+// Runs any scene as its list of phases (pipeline/Phase.hpp) and writes summary.json with them: a DEM
+// scene its set-up's phases, an SPH scene sph.gravity + sph.failure (or sph.dynamic), with the
+// landslide's transition, run-out and deposit after them when runout.method says so.
 // `dir` must have been checked (checkOutputDirectory); it is created. Throws std::invalid_argument when
 // the restart state does not fit the scene's particles.
 RunOutcome runScene(const Scene& scene, const std::filesystem::path& dir, const RunSetup& setup);
+// The SPH solver's run of an SPH scene (its loading stages, and the run-out stage of runout.method sph),
+// with its recorder, checkpoints and summary.json: what the SPH phase runs, and each trial of a
+// strength search.
+RunOutcome runSphScene(const Scene& scene, const std::filesystem::path& dir, const RunSetup& setup);
 
 // Refuses an output directory that exists (unless forced) or cannot be created; touches nothing.
 // Returns the problem, or an empty string.

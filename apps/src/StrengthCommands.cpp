@@ -75,7 +75,7 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
     sets.push_back("loading.mode=gravity");
     const Scene g = Scene::load(o.scene, sets);
     std::cerr << "landslide " << kind << ": stage 1 (damped gravity, large cohesion) ...\n";
-    RunOutcome r = runScene(g, dir / "gravity", {o.scene, std::nullopt, "", true, std::nullopt, std::nullopt});
+    RunOutcome r = runSphScene(g, dir / "gravity", {o.scene, std::nullopt, "", true, std::nullopt, std::nullopt});
     if (!r.ok) {
       std::cerr << "error: stage 1: " << r.error << "\n";
       return kExitRunFailed;
@@ -107,7 +107,7 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
     const std::string what = cohesion ? "c = " + number(x) + " Pa" : "F = " + number(x);
     fs::path run_dir = dir / "runs" / name;
     double cfl = sceneFor(x, std::nullopt).number("time.cfl");
-    RunOutcome r = runScene(sceneFor(x, std::nullopt), run_dir, {o.scene, gravity, gravity_file, true, std::nullopt, std::nullopt});
+    RunOutcome r = runSphScene(sceneFor(x, std::nullopt), run_dir, {o.scene, gravity, gravity_file, true, std::nullopt, std::nullopt});
     TrialRun t;
     t.parameter = x;
     t.wall_time_s = r.summary["wall_time_s"].get<double>();
@@ -118,7 +118,7 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
       t.retried = true;
       cfl *= 0.5;
       run_dir = dir / "runs" / (name + "_cfl_" + number(cfl));
-      r = runScene(sceneFor(x, cfl), run_dir, {o.scene, gravity, gravity_file, true, std::nullopt, std::nullopt});
+      r = runSphScene(sceneFor(x, cfl), run_dir, {o.scene, gravity, gravity_file, true, std::nullopt, std::nullopt});
       t.wall_time_s += r.summary["wall_time_s"].get<double>();
     }
     t.ok = r.ok;

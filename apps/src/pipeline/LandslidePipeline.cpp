@@ -20,9 +20,11 @@ bool isLandslideScene(const Scene& scene) {
          std::get<std::string>(scene.value("runout.method")) != "none";
 }
 
-std::vector<std::unique_ptr<Phase>> landslidePhases(const std::string& runout_method) {
+std::vector<std::unique_ptr<Phase>> landslidePhases(const std::string& runout_method,
+                                                    const std::string& loading_mode) {
   std::vector<std::unique_ptr<Phase>> p;
-  p.push_back(std::make_unique<SphFailurePhase>());
+  p.push_back(std::make_unique<SphFailurePhase>(loading_mode));
+  if (runout_method == "none") return p;  // a plain SPH run
   if (runout_method == "sph") {
     // The SPH run goes on past the decision by itself (its run-out stage); the transition only finds
     // the slip surface and the mobilised mass at the decision, which the deposit is measured by.
@@ -68,9 +70,10 @@ void resumeFromRecord(RunContext& c, const nlohmann::json& record) {
   c.transition = transitionFromRecord(record.at("transition"));
 }
 
-RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
+RunOutcome runSphPipeline(const Scene& scene, const fs::path& dir, const RunSetup& setup) {
+  const bool landslide = isLandslideScene(scene);
   const std::string method = std::get<std::string>(scene.value("runout.method"));
-  const auto phases_to_run = landslidePhases(method);
+  const auto phases_to_run = landslidePhases(method, std::get<std::string>(scene.value("loading.mode")));
   // A checkpoint written inside a phase after the transition resumes there: the phases before it
   // are not run again; their record comes from the checkpoint.
   std::string resume_at;
@@ -101,8 +104,10 @@ RunOutcome runLandslide(const Scene& scene, const fs::path& dir, const RunSetup&
   nlohmann::json phases = nlohmann::json::array();
   for (const auto& r : c.phases) phases.push_back(toJson(r));
   c.summary["phases"] = phases;
-  c.summary["pipeline"] = "landslide";
-  c.summary["wall_time_s"] = wall;
+  c.summary["pipeline"] = landslide ? "landslide" : "sph";
+  // A plain run keeps its solver's wall time (what its particle-steps/s are measured by); a landslide
+  // reports the whole run's.
+  if (landslide || !c.summary.contains("wall_time_s")) c.summary["wall_time_s"] = wall;
   if (method == "sph" && c.transition && c.ok && c.sph && c.sph->runout_particles) {
     c.summary["outputs"] = {{"sph", "sph.pvd"}, {"deposit", "analysis/deposit.json"}};
   }

@@ -1,5 +1,6 @@
 #pragma once
-// The whole landslide in one run: the phases a scene needs, in order, over one RunContext.
+// An SPH scene's run as phases over one RunContext: the whole landslide (slope at rest to deposit), or
+// a plain SPH run (its SPH phase alone).
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -9,10 +10,13 @@
 namespace landslide::app {
 
 bool isLandslideScene(const Scene& scene);  // solver sph with runout.method dem or sph
-// sph.gravity + sph.failure, then (only for a failed slope) transition, dem.runout, deposit.
-// The phases of a landslide with runout.method `runout_method` (dem or sph).
-std::vector<std::unique_ptr<Phase>> landslidePhases(const std::string& runout_method);
-// Runs the phases into `dir` (checked by the caller) and writes summary.json with every phase.
-RunOutcome runLandslide(const Scene& scene, const std::filesystem::path& dir, const RunSetup& setup);
+// The phases for runout.method `runout_method`: the SPH phase (records sph.gravity + sph.failure, or
+// sph.dynamic), then for dem (only for a failed slope) transition, dem.runout, deposit; for sph the
+// transition's analysis and the deposit of the SPH run-out; for none nothing more.
+// `loading_mode` names the SPH phase (sph.failure after sph.gravity, sph.gravity alone, sph.dynamic).
+std::vector<std::unique_ptr<Phase>> landslidePhases(const std::string& runout_method,
+                                                    const std::string& loading_mode = "two_stage");
+// Runs an SPH scene's phases into `dir` (checked by the caller) and writes summary.json with every phase.
+RunOutcome runSphPipeline(const Scene& scene, const std::filesystem::path& dir, const RunSetup& setup);
 
 }  // namespace landslide::app

@@ -1,5 +1,7 @@
 #include "pipeline/SphFailurePhase.hpp"
 
+#include "pipeline/LandslidePipeline.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <optional>
@@ -8,7 +10,7 @@ namespace landslide::app {
 
 PhaseRecord SphFailurePhase::run(RunContext& c) {
   const auto wall0 = std::chrono::steady_clock::now();
-  RunOutcome out = runScene(c.scene, c.dir, c.setup);
+  RunOutcome out = runSphScene(c.scene, c.dir, c.setup);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   c.summary = out.summary;
   const nlohmann::json& s = out.summary;
@@ -28,8 +30,32 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
       const double w1 = w.contains("failure") ? w["failure"].get<double>() : s["wall_time_s"].get<double>();
       gravity_wall = std::max(0.0, w1 - w["gravity"].get<double>());
     }
-    c.phases.push_back({"sph.gravity", t0, t1, gravity_wall, soil, status});
+    PhaseRecord gravity{"sph.gravity", t0, t1, gravity_wall, soil, out.ok ? status : "numerical_failure"};
+    if (mode_ == "gravity") {  // stage 1 is the whole run: it ends at equilibrium or at its time limit
+      gravity.wall_time_s = wall;
+      if (out.ok) gravity.status = s["equilibrium_time_s"].is_null() ? "max_time" : "equilibrium";
+      if (!out.ok) {
+        c.ok = false;
+        c.error = out.error;
+      }
+      c.finished = true;
+      c.sph = std::move(out);
+      return gravity;
+    }
+    c.phases.push_back(gravity);
     wall = std::max(0.0, wall - gravity_wall);
+  }
+  if (mode_ == "dynamic") {  // single-stage loading: one record, to rest or to time.end
+    PhaseRecord r{name(), 0.0, out.end_time, wall, soil, "time_limit"};
+    if (s.contains("rest") && s["rest"]["reached"].get<bool>()) r.status = "at_rest";
+    if (!out.ok) {
+      c.ok = false;
+      c.error = out.error;
+      r.status = "numerical_failure";
+    }
+    c.finished = true;
+    c.sph = std::move(out);
+    return r;
   }
   // runout.method sph: the run-out stage after the decision, in the same solver run, as its own record.
   std::optional<PhaseRecord> runout;
@@ -49,7 +75,10 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
   } else if (s.contains("failure") && s["failure"]["decided"].get<bool>()) {
     r.status = s["failure"]["detected"].get<bool>() ? "failed" : "stable";
   }
-  c.summary["status"] = r.status == "failed" ? "failed" : (r.status == "stable" ? "stable" : s["status"]);
+  // A landslide's status is the slope's (stable or failed); a plain run keeps its solver run's
+  // (completed, numerical_failure), as its summary.json always said.
+  if (isLandslideScene(c.scene))
+    c.summary["status"] = r.status == "failed" ? "failed" : (r.status == "stable" ? "stable" : s["status"]);
   if (r.status != "failed") c.finished = true;  // nothing to hand over: a stable slope ends here
   c.sph = std::move(out);
   if (runout) {
