@@ -1,0 +1,115 @@
+#!/usr/bin/python3
+"""Throughput against problem size and threads, for the SPH (plane strain and a 3D slice) and the DEM.
+
+    bench/throughput_scaling.py [OUT] [--build DIR] [--quick]
+
+One process per size and thread count (so each peak RSS is that size's): `bench_dem_bed` (the dense bed
+of spheres of bench/liggghts_side_by_side.py) from 10^3 to 10^6 grains, and `bench_sph_throughput` on the
+reference slope from 10^3 to 10^6 soil particles in plane strain and from 6 x 10^3 to 6 x 10^5 in a 3D
+slice six spacings wide, each on 1 and 2 threads. Writes OUT/throughput_scaling.json (default OUT: bench/results): per run
+the particles, steps, wall time, particle-steps/s, cost per particle-step, peak RSS and RSS per particle;
+per size the 2-thread efficiency (speed-up / 2); per model the spread of the cost per particle-step over
+the sizes (goal: flat within 20%); and OUT/throughput_scaling.png. --quick stops at 10^5.
+About 10 minutes on 2 cores. Never part of CI.
+"""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# (label, grains across x, y, z, steps): about 2 x 10^7 particle-steps each, fewer at 10^6.
+DEM_SIZES = [(10, 10, 10, 5000), (25, 20, 20, 1000), (100, 50, 20, 100), (250, 200, 20, 12)]
+SPH_2D = [(0.5, 2000), (0.158, 200), (0.05, 20), (0.0158, 4)]
+# 3D slices six spacings wide (a periodic slice must be at least twice the kernel's reach across).
+SPH_3D = [(0.5, 300), (0.158, 30), (0.05, 3)]
+
+
+def run(cmd, threads):
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_PROC_BIND="true")
+    out = subprocess.run(cmd, capture_output=True, text=True, env=env, check=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def main():
+    argv = sys.argv[1:]
+    out_dir, build, quick = ROOT / "bench" / "results", ROOT / "build", False
+    while argv:
+        a = argv.pop(0)
+        if a == "--build":
+            build = Path(argv.pop(0))
+        elif a == "--quick":
+            quick = True
+        else:
+            out_dir = Path(a)
+    for exe in ("bench_dem_bed", "bench_sph_throughput"):
+        if not (build / "bin" / exe).exists():
+            sys.exit(f"error: {build}/bin/{exe} is missing (bash scripts/build.sh); nothing was written")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    cases = []
+    for nx, ny, nz, steps in DEM_SIZES[: 3 if quick else 4]:
+        cases.append(("dem_spheres", [str(build / "bin" / "bench_dem_bed"), "--nx", str(nx), "--ny", str(ny),
+                                      "--nz", str(nz), "--steps", str(steps)]))
+    for dx, steps in SPH_2D[: 3 if quick else 4]:
+        cases.append(("sph_plane_strain", [str(build / "bin" / "bench_sph_throughput"), "--dimension", "2",
+                                           "--spacing", str(dx), "--steps", str(steps)]))
+    for dx, steps in SPH_3D[: 2 if quick else 3]:
+        cases.append(("sph_3d_slice", [str(build / "bin" / "bench_sph_throughput"), "--dimension", "3",
+                                       "--spacing", str(dx), "--width", str(6 * dx), "--steps", str(steps)]))
+    rows = []
+    for model, cmd in cases:
+        pair = {}
+        for threads in (1, 2):
+            r = run(cmd, threads)
+            r.update(model=model, threads=threads, cost_us_per_particle_step=1e6 / r["particle_steps_per_second"],
+                     rss_kib_per_particle=1024.0 * r["peak_rss_mib"] / r["particles"])
+            pair[threads] = r
+            rows.append(r)
+            print(f"{model:17s} {r['particles']:>9.0f} particles {threads} thread(s): "
+                  f"{r['particle_steps_per_second'] / 1e6:6.2f} M particle-steps/s, "
+                  f"{r['cost_us_per_particle_step']:.3f} us each, peak RSS {r['peak_rss_mib']:.0f} MiB "
+                  f"({r['rss_kib_per_particle']:.2f} KiB a particle)", flush=True)
+        pair[2]["two_thread_efficiency"] = pair[1]["wall_s"] / pair[2]["wall_s"] / 2.0 * (
+            pair[2]["steps"] / pair[1]["steps"])
+    spread = {}
+    for model in dict.fromkeys(r["model"] for r in rows):
+        for threads in (1, 2):
+            costs = [r["cost_us_per_particle_step"] for r in rows if r["model"] == model and r["threads"] == threads]
+            spread[f"{model}_{threads}_threads"] = {"min_us": min(costs), "max_us": max(costs),
+                                                    "max_over_min": max(costs) / min(costs)}
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True).stdout.strip()
+    doc = {"bench": "throughput_scaling", "commit": commit, "cores": os.cpu_count(), "runs": rows,
+           "cost_spread": spread}
+    (out_dir / "throughput_scaling.json").write_text(json.dumps(doc, indent=2) + "\n")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+        for model in dict.fromkeys(r["model"] for r in rows):
+            for threads, style in ((1, "o-"), (2, "s--")):
+                sel = [r for r in rows if r["model"] == model and r["threads"] == threads]
+                ax[0].loglog([r["particles"] for r in sel], [r["cost_us_per_particle_step"] for r in sel], style,
+                             label=f"{model}, {threads} thread{'s' if threads > 1 else ''}")
+            sel = [r for r in rows if r["model"] == model and r["threads"] == 2]
+            ax[1].semilogx([r["particles"] for r in sel], [r["two_thread_efficiency"] for r in sel], "o-", label=model)
+        ax[0].set_xlabel("particles")
+        ax[0].set_ylabel("wall time per particle-step (us)")
+        ax[0].legend(fontsize=7)
+        ax[1].axhline(0.85, color="grey", lw=0.8, ls=":")
+        ax[1].set_xlabel("particles")
+        ax[1].set_ylabel("2-thread efficiency (speed-up / 2)")
+        ax[1].set_ylim(0, 1.1)
+        ax[1].legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(out_dir / "throughput_scaling.png", dpi=120)
+    except ImportError:
+        print("warning: matplotlib missing, no plot")
+    print(f"wrote {out_dir / 'throughput_scaling.json'}")
+
+
+if __name__ == "__main__":
+    main()
