@@ -140,27 +140,26 @@ def main():
     work = Path(tempfile.mkdtemp(prefix="liggghts_side_by_side_"))
     results = []
     for run, case, pitch, cores in [(r, c, p, k) for r in range(repeat) for c, p in CASES.items() for k in (1, 2)]:
-        if True:
-            ours = run_ours(build, pitch, steps, cores)
-            lig = run_liggghts(work / f"{case}_{cores}", pitch, steps, cores)
-            row = {"run": run, "case": case, "pitch_over_diameter": pitch, "cores": cores, "ours_threads": cores,
-                   "liggghts_ranks": cores, "particles": ours["particles"], "steps": steps,
-                   "ours_wall_s": ours["wall_s"], "liggghts_wall_s": lig["wall_s"],
-                   "ratio": ours["wall_s"] / lig["wall_s"],
-                   "ours_particle_steps_per_second": ours["particle_steps_per_second"],
-                   "liggghts_particle_steps_per_second": lig["particle_steps_per_second"],
-                   "ours_contacts_per_particle": ours["contacts_per_particle"],
-                   "liggghts_contacts_per_particle": lig["contacts_per_particle"],
-                   "ours_centre_of_mass_height_m": ours["centre_of_mass_height_m"],
-                   "liggghts_centre_of_mass_height_m": lig["centre_of_mass_height_m"],
-                   "ours_top_height_m": ours["top_height_m"], "liggghts_top_height_m": lig["top_height_m"],
-                   "ours_peak_rss_mib": ours["peak_rss_mib"], "liggghts_input": lig["input"]}
-            results.append(row)
-            print(f"{case:6s} {cores} core(s): ours {ours['wall_s']:.2f} s ({ours['particle_steps_per_second']/1e6:.2f} M/s, "
-                  f"{ours['contacts_per_particle']:.2f} contacts, com {ours['centre_of_mass_height_m']:.5f} m), "
-                  f"LIGGGHTS {lig['wall_s']:.2f} s ({lig['particle_steps_per_second']/1e6:.2f} M/s, "
-                  f"{lig['contacts_per_particle']:.2f} contacts, com {lig['centre_of_mass_height_m']:.5f} m), "
-                  f"ours/LIGGGHTS {row['ratio']:.2f}", flush=True)
+        ours = run_ours(build, pitch, steps, cores)
+        lig = run_liggghts(work / f"{case}_{cores}", pitch, steps, cores)
+        row = {"run": run, "case": case, "pitch_over_diameter": pitch, "cores": cores, "ours_threads": cores,
+               "liggghts_ranks": cores, "particles": ours["particles"], "steps": steps,
+               "ours_wall_s": ours["wall_s"], "liggghts_wall_s": lig["wall_s"],
+               "ratio": ours["wall_s"] / lig["wall_s"],
+               "ours_particle_steps_per_second": ours["particle_steps_per_second"],
+               "liggghts_particle_steps_per_second": lig["particle_steps_per_second"],
+               "ours_contacts_per_particle": ours["contacts_per_particle"],
+               "liggghts_contacts_per_particle": lig["contacts_per_particle"],
+               "ours_centre_of_mass_height_m": ours["centre_of_mass_height_m"],
+               "liggghts_centre_of_mass_height_m": lig["centre_of_mass_height_m"],
+               "ours_top_height_m": ours["top_height_m"], "liggghts_top_height_m": lig["top_height_m"],
+               "ours_peak_rss_mib": ours["peak_rss_mib"], "liggghts_input": lig["input"]}
+        results.append(row)
+        print(f"{case:6s} {cores} core(s): ours {ours['wall_s']:.2f} s ({ours['particle_steps_per_second']/1e6:.2f} M/s, "
+              f"{ours['contacts_per_particle']:.2f} contacts, com {ours['centre_of_mass_height_m']:.5f} m), "
+              f"LIGGGHTS {lig['wall_s']:.2f} s ({lig['particle_steps_per_second']/1e6:.2f} M/s, "
+              f"{lig['contacts_per_particle']:.2f} contacts, com {lig['centre_of_mass_height_m']:.5f} m), "
+              f"ours/LIGGGHTS {row['ratio']:.2f}", flush=True)
     shutil.rmtree(work, ignore_errors=True)
     ranges = {}
     for row in results:

@@ -71,8 +71,7 @@ def main():
                   f"{r['particle_steps_per_second'] / 1e6:6.2f} M particle-steps/s, "
                   f"{r['cost_us_per_particle_step']:.3f} us each, peak RSS {r['peak_rss_mib']:.0f} MiB "
                   f"({r['rss_kib_per_particle']:.2f} KiB a particle)", flush=True)
-        pair[2]["two_thread_efficiency"] = pair[1]["wall_s"] / pair[2]["wall_s"] / 2.0 * (
-            pair[2]["steps"] / pair[1]["steps"])
+        pair[2]["two_thread_efficiency"] = pair[1]["wall_s"] / pair[2]["wall_s"] / 2.0  # the same steps
     spread = {}
     for model in dict.fromkeys(r["model"] for r in rows):
         for threads in (1, 2):

@@ -66,21 +66,17 @@ int runCommand(const RunOptions& o) {
   }
   const auto& summary = r.summary;
   if (!o.quiet) {
-    if (summary.contains("phases")) {
-      for (const auto& ph : summary["phases"])
-        std::cerr << "landslide: phase " << ph["name"].get<std::string>() << ": " << ph["status"].get<std::string>()
-                  << ", t = " << ph["start_time_s"].get<double>() << " to " << ph["end_time_s"].get<double>()
-                  << " s, " << ph["wall_time_s"].get<double>() << " s wall, " << ph["particles"] << " particles\n";
-      std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s";
-      // One solver's run: its throughput (a landslide's phases each report their own).
-      if (summary.value("pipeline", "") != "landslide" && summary.contains("particle_steps_per_second"))
-        std::cerr << " (" << summary["steps"] << " steps, " << summary["particle_steps_per_second"].get<double>()
-                  << " particle-steps/s)";
-      std::cerr << "\n";
-    } else {
-      std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s (" << summary["steps"]
-                << " steps, " << summary["particle_steps_per_second"].get<double>() << " particle-steps/s)\n";
-    }
+    // Every run is a phase list (runScene), so every summary lists its phases.
+    for (const auto& ph : summary["phases"])
+      std::cerr << "landslide: phase " << ph["name"].get<std::string>() << ": " << ph["status"].get<std::string>()
+                << ", t = " << ph["start_time_s"].get<double>() << " to " << ph["end_time_s"].get<double>()
+                << " s, " << ph["wall_time_s"].get<double>() << " s wall, " << ph["particles"] << " particles\n";
+    std::cerr << "landslide: done in " << summary["wall_time_s"].get<double>() << " s";
+    // One solver's run: its throughput (a landslide's phases each report their own).
+    if (summary.value("pipeline", "") != "landslide" && summary.contains("particle_steps_per_second"))
+      std::cerr << " (" << summary["steps"] << " steps, " << summary["particle_steps_per_second"].get<double>()
+                << " particle-steps/s)";
+    std::cerr << "\n";
     if (summary.contains("runout") && summary["runout"].contains("normalised"))
       std::cerr << "landslide: run-out (L - L0)/L0 = " << summary["runout"]["normalised"].get<double>()
                 << " at aspect ratio " << summary["deposit"]["aspect_ratio"].get<double>() << " (Lube et al. 2005: "

@@ -107,7 +107,7 @@ RunOutcome runSphPipeline(const Scene& scene, const fs::path& dir, const RunSetu
   c.summary["pipeline"] = landslide ? "landslide" : "sph";
   // A plain run keeps its solver's wall time (what its particle-steps/s are measured by); a landslide
   // reports the whole run's.
-  if (landslide || !c.summary.contains("wall_time_s")) c.summary["wall_time_s"] = wall;
+  if (landslide) c.summary["wall_time_s"] = wall;
   if (method == "sph" && c.transition && c.ok && c.sph && c.sph->runout_particles) {
     c.summary["outputs"] = {{"sph", "sph.pvd"}, {"deposit", "analysis/deposit.json"}};
   }

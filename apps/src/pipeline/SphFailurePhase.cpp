@@ -13,14 +13,21 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
   RunOutcome out = runSphScene(c.scene, c.dir, c.setup);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   c.summary = out.summary;
+  if (!out.ok) {  // the run reports the solver's error, whichever record it ends
+    c.ok = false;
+    c.error = out.error;
+  }
   const nlohmann::json& s = out.summary;
   const std::size_t soil = s["particles"]["soil"].get<std::size_t>();
   // The gravity stage as its own record (it ran inside the same solver run).
   if (s.contains("stages") && s["stages"].contains("gravity")) {
     const double t0 = s["stages"]["gravity"].get<double>();
     const double t1 = s["stages"].contains("failure") ? s["stages"]["failure"].get<double>() : out.end_time;
-    // Stage 1 ends at equilibrium, or at loading.gravity_max_time without it.
-    const char* status = !s["stages"].contains("failure") ? "stopped"
+    // Stage 1 ends at equilibrium, or at loading.gravity_max_time without it; in a two-stage run that
+    // never reached the failure stage it was stopped. Stage 1 alone (loading.mode gravity) is the
+    // whole run: it ends, or the run failed.
+    const bool ended = mode_ == "gravity" ? out.ok : s["stages"].contains("failure");
+    const char* status = !ended ? (mode_ == "gravity" ? "numerical_failure" : "stopped")
                          : s["equilibrium_time_s"].is_null() ? "max_time"
                                                              : "equilibrium";
     // Its wall time: the solver's clock from the gravity stage's start to the failure stage's.
@@ -30,29 +37,18 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
       const double w1 = w.contains("failure") ? w["failure"].get<double>() : s["wall_time_s"].get<double>();
       gravity_wall = std::max(0.0, w1 - w["gravity"].get<double>());
     }
-    PhaseRecord gravity{"sph.gravity", t0, t1, gravity_wall, soil, out.ok ? status : "numerical_failure"};
-    if (mode_ == "gravity") {  // stage 1 is the whole run: it ends at equilibrium or at its time limit
-      gravity.wall_time_s = wall;
-      if (out.ok) gravity.status = s["equilibrium_time_s"].is_null() ? "max_time" : "equilibrium";
-      if (!out.ok) {
-        c.ok = false;
-        c.error = out.error;
-      }
+    if (mode_ == "gravity") {  // the whole run
       c.finished = true;
       c.sph = std::move(out);
-      return gravity;
+      return {"sph.gravity", t0, t1, wall, soil, status};
     }
-    c.phases.push_back(gravity);
+    c.phases.push_back({"sph.gravity", t0, t1, gravity_wall, soil, status});
     wall = std::max(0.0, wall - gravity_wall);
   }
   if (mode_ == "dynamic") {  // single-stage loading: one record, to rest or to time.end
     PhaseRecord r{name(), 0.0, out.end_time, wall, soil, "time_limit"};
-    if (s.contains("rest") && s["rest"]["reached"].get<bool>()) r.status = "at_rest";
-    if (!out.ok) {
-      c.ok = false;
-      c.error = out.error;
-      r.status = "numerical_failure";
-    }
+    if (!out.ok) r.status = "numerical_failure";
+    else if (s.contains("rest") && s["rest"]["reached"].get<bool>()) r.status = "at_rest";
     c.finished = true;
     c.sph = std::move(out);
     return r;
@@ -69,8 +65,6 @@ PhaseRecord SphFailurePhase::run(RunContext& c) {
   PhaseRecord r{"sph.failure", s["stages"].contains("failure") ? s["stages"]["failure"].get<double>() : 0.0,
                 out.end_time, wall, soil, "undecided"};
   if (!out.ok) {
-    c.ok = false;
-    c.error = out.error;
     r.status = "numerical_failure";
   } else if (s.contains("failure") && s["failure"]["decided"].get<bool>()) {
     r.status = s["failure"]["detected"].get<bool>() ? "failed" : "stable";

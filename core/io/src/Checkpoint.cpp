@@ -20,33 +20,8 @@ std::vector<double> flatten(const std::vector<Mat3>& v) {
   return out;
 }
 
-}  // namespace
-
 // The SPH state's datasets at the root of the file (as in version 1).
-static void writeSphState(hid_t f, const SolverState& s);
-static SolverState readSphState(hid_t f, const std::filesystem::path& path);
-
-void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
-  if (!c.sph && !c.pipeline) throw CheckpointError(path.string() + ": a checkpoint needs an SPH or a DEM state");
-  writeFileImage(path, [&](hid_t f) {
-    writeString(f, "format", kFormatName);
-    writeScalar(f, "format_version", H5T_NATIVE_INT, c.format_version);
-    writeString(f, "software_version", c.software_version);
-    writeString(f, "scene", c.scene_yaml);
-    if (c.sph) writeSphState(f, *c.sph);
-    if (c.pipeline) {
-      const Handle g = createGroup(f, "pipeline");
-      writeString(g.get(), "phase", c.pipeline->phase);
-      writeText(g.get(), "record", c.pipeline->record);
-      writeDemState(createGroup(g.get(), "dem").get(), c.pipeline->dem);
-      writeScalar(g.get(), "kept_count", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(c.pipeline->kept.size()));
-      for (std::size_t k = 0; k < c.pipeline->kept.size(); ++k)
-        writeDemState(createGroup(g.get(), ("kept_" + std::to_string(k)).c_str()).get(), c.pipeline->kept[k]);
-    }
-  });
-}
-
-static void writeSphState(hid_t f, const SolverState& s) {
+void writeSphState(hid_t f, const SolverState& s) {
   writeString(f, "stage", s.stage);
   writeScalar(f, "time", H5T_NATIVE_DOUBLE, s.time);
   writeScalar(f, "step", H5T_NATIVE_UINT64, s.step);
@@ -79,46 +54,7 @@ static void writeSphState(hid_t f, const SolverState& s) {
   }
 }
 
-Checkpoint readCheckpoint(const std::filesystem::path& path) {
-  const OpenedCheckpoint opened = openCheckpoint(path);
-  const bool legacy_dem = opened.format == kLegacyDemFormatName;
-  if (opened.format != kFormatName && !legacy_dem)
-    throw CheckpointError(path.string() + ": an HDF5 file, but not a landslide checkpoint (format '" + opened.format + "')");
-  const hid_t f = opened.file.get();
-  Checkpoint c;
-  c.format_version = readScalar<int>(f, path, "format_version", H5T_NATIVE_INT);
-  const int newest = legacy_dem ? 1 : kCheckpointFormatVersion;
-  if (c.format_version < 1 || c.format_version > newest)
-    throw CheckpointError(path.string() + ": checkpoint format version " + std::to_string(c.format_version) +
-                          ", this landslide reads versions 1 to " + std::to_string(newest));
-  c.software_version = readString(f, path, "software_version");
-  c.scene_yaml = readString(f, path, "scene");
-  if (legacy_dem) {
-    // A DEM run's state at the root, the phase in the driver's progress.
-    PipelineCheckpoint p;
-    p.dem = readDemState(f, path);
-    p.phase = p.dem.progress.phase;
-    c.pipeline = std::move(p);
-    return c;
-  }
-  if (hasLink(f, "position")) c.sph = readSphState(f, path);
-  if (hasLink(f, "pipeline")) {
-    const Handle g = openGroup(f, path, "pipeline");
-    PipelineCheckpoint p;
-    p.phase = readString(g.get(), path, "phase");
-    p.record = readText(g.get(), path, "record");
-    p.dem = readDemState(openGroup(g.get(), path, "dem").get(), path);
-    const auto kept = readScalar<std::uint64_t>(g.get(), path, "kept_count", H5T_NATIVE_UINT64);
-    if (kept > 64) throw CheckpointError(path.string() + ": pipeline keeps " + std::to_string(kept) + " grain sets (at most 64)");
-    for (std::uint64_t k = 0; k < kept; ++k)
-      p.kept.push_back(readDemState(openGroup(g.get(), path, ("kept_" + std::to_string(k)).c_str()).get(), path));
-    c.pipeline = std::move(p);
-  }
-  if (!c.sph && !c.pipeline) throw CheckpointError(path.string() + ": checkpoint holds no particles");
-  return c;
-}
-
-static SolverState readSphState(hid_t f, const std::filesystem::path& path) {
+SolverState readSphState(hid_t f, const std::filesystem::path& path) {
   SolverState s;
   s.stage = readString(f, path, "stage");
   s.time = readScalar<double>(f, path, "time", H5T_NATIVE_DOUBLE);
@@ -160,5 +96,67 @@ static SolverState readSphState(hid_t f, const std::filesystem::path& path) {
   }
   return s;
 }
+}  // namespace
+
+void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
+  if (!c.sph && !c.pipeline) throw CheckpointError(path.string() + ": a checkpoint needs an SPH or a DEM state");
+  writeFileImage(path, [&](hid_t f) {
+    writeString(f, "format", kFormatName);
+    writeScalar(f, "format_version", H5T_NATIVE_INT, c.format_version);
+    writeString(f, "software_version", c.software_version);
+    writeString(f, "scene", c.scene_yaml);
+    if (c.sph) writeSphState(f, *c.sph);
+    if (c.pipeline) {
+      const Handle g = createGroup(f, "pipeline");
+      writeString(g.get(), "phase", c.pipeline->phase);
+      writeText(g.get(), "record", c.pipeline->record);
+      writeDemState(createGroup(g.get(), "dem").get(), c.pipeline->dem);
+      writeScalar(g.get(), "kept_count", H5T_NATIVE_UINT64, static_cast<std::uint64_t>(c.pipeline->kept.size()));
+      for (std::size_t k = 0; k < c.pipeline->kept.size(); ++k)
+        writeDemState(createGroup(g.get(), ("kept_" + std::to_string(k)).c_str()).get(), c.pipeline->kept[k]);
+    }
+  });
+}
+
+
+Checkpoint readCheckpoint(const std::filesystem::path& path) {
+  const OpenedCheckpoint opened = openCheckpoint(path);
+  const bool legacy_dem = opened.format == kLegacyDemFormatName;
+  if (opened.format != kFormatName && !legacy_dem)
+    throw CheckpointError(path.string() + ": an HDF5 file, but not a landslide checkpoint (format '" + opened.format + "')");
+  const hid_t f = opened.file.get();
+  Checkpoint c;
+  c.format_version = readScalar<int>(f, path, "format_version", H5T_NATIVE_INT);
+  const int newest = legacy_dem ? 1 : kCheckpointFormatVersion;
+  if (c.format_version < 1 || c.format_version > newest)
+    throw CheckpointError(path.string() + ": checkpoint format version " + std::to_string(c.format_version) +
+                          ", this landslide reads versions 1 to " + std::to_string(newest));
+  c.software_version = readString(f, path, "software_version");
+  c.scene_yaml = readString(f, path, "scene");
+  if (legacy_dem) {
+    // A DEM run's state at the root, the phase in the driver's progress.
+    PipelineCheckpoint p;
+    p.dem = readDemState(f, path);
+    p.phase = p.dem.progress.phase;
+    c.pipeline = std::move(p);
+    return c;
+  }
+  if (hasLink(f, "position")) c.sph = readSphState(f, path);
+  if (hasLink(f, "pipeline")) {
+    const Handle g = openGroup(f, path, "pipeline");
+    PipelineCheckpoint p;
+    p.phase = readString(g.get(), path, "phase");
+    p.record = readText(g.get(), path, "record");
+    p.dem = readDemState(openGroup(g.get(), path, "dem").get(), path);
+    const auto kept = readScalar<std::uint64_t>(g.get(), path, "kept_count", H5T_NATIVE_UINT64);
+    if (kept > 64) throw CheckpointError(path.string() + ": pipeline keeps " + std::to_string(kept) + " grain sets (at most 64)");
+    for (std::uint64_t k = 0; k < kept; ++k)
+      p.kept.push_back(readDemState(openGroup(g.get(), path, ("kept_" + std::to_string(k)).c_str()).get(), path));
+    c.pipeline = std::move(p);
+  }
+  if (!c.sph && !c.pipeline) throw CheckpointError(path.string() + ": checkpoint holds no particles");
+  return c;
+}
+
 
 }  // namespace landslide::io
