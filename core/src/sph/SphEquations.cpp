@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "landslide/ParallelFor.hpp"
+#include "landslide/sph/CubicSplineKernel.hpp"
+#include "landslide/sph/WendlandC2Kernel.hpp"
 
 namespace landslide {
 
@@ -22,6 +24,22 @@ void SphEquations::computeArtificialStress(ParticleSet& p) const {
     // Only the in-plane block acts in the momentum equation, so 2D rotates the x-y block only.
     const int n = dim;
     Mat3 R = Mat3::Zero();
+    // Most soil is in compression everywhere: where Gershgorin's bound puts every principal stress
+    // clearly below zero (by more than rounding), R is zero without the eigen-solve.
+    const Mat3& s = p.stress[a];
+    double bound = -INFINITY, scale = 0.0;
+    for (int i = 0; i < n; ++i) {
+      double row = s(i, i);
+      for (int j = 0; j < n; ++j) {
+        if (j != i) row += std::abs(s(i, j));
+        scale += std::abs(s(i, j));
+      }
+      bound = std::max(bound, row);
+    }
+    if (bound < -1e-9 * scale) {
+      p.artificial_stress[a] = R;
+      return;
+    }
     const double inv_rho2 = 1.0 / (p.density[a] * p.density[a]);
     if (n == 2) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
@@ -40,9 +58,46 @@ void SphEquations::computeArtificialStress(ParticleSet& p) const {
   });
 }
 
+namespace {
+
+// Runs `fn` with the kernel as its own class, so that the pair loops inline its derivative instead of
+// calling it through the vtable once a pair (7% of a plane-strain step in the profile).
+template <class Fn>
+void withKernelClass(const SmoothingKernel& k, Fn&& fn) {
+  if (const auto* w = dynamic_cast<const WendlandC2Kernel*>(&k)) fn(*w);
+  else if (const auto* c = dynamic_cast<const CubicSplineKernel*>(&k)) fn(*c);
+  else fn(k);
+}
+
+// grad W of SmoothingKernel::gradient, on the kernel's own class.
+template <class K>
+Vec3 kernelGradient(const K& k, const Vec3& r_ab, double r) {
+  return r > 1e-12 * k.smoothingLength() ? Vec3(k.derivative(r) / r * r_ab) : Vec3::Zero();
+}
+
+}  // namespace
+
+// The pair loops are written once for the D x D block that acts: in plane strain (D = 2) every z
+// component of r, grad W and v is zero, and the stress has no xz, yz, so the 3 x 3 products only added
+// exact zeros to the in-plane sums. Skipping them leaves those sums bitwise the same.
 void SphEquations::computeForces(ParticleSet& p, const NeighbourList& neighbours) const {
-  const double h = kernel_.smoothingLength();
-  const double support2 = kernel_.supportRadius() * kernel_.supportRadius();
+  withKernelClass(kernel_, [&](const auto& k) {
+    if (domain_.dimension == 2) forcesOf<2>(k, p, neighbours);
+    else forcesOf<3>(k, p, neighbours);
+  });
+}
+
+void SphEquations::computeStrainRates(ParticleSet& p, const NeighbourList& neighbours) const {
+  if (domain_.dimension == 2) strainRatesOf<2>(p, neighbours);
+  else strainRatesOf<3>(p, neighbours);
+}
+
+template <int D, class K>
+void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList& neighbours) const {
+  using MatD = Eigen::Matrix<double, D, D>;
+  using VecD = Eigen::Matrix<double, D, 1>;
+  const double h = kernel.smoothingLength();
+  const double support2 = kernel.supportRadius() * kernel.supportRadius();
   const bool use_art_stress = settings_.artificial_stress > 0.0;
   const double n_exp = settings_.artificial_stress_exponent;
   std::vector<char> has_r(use_art_stress ? p.size() : 0);
@@ -52,11 +107,11 @@ void SphEquations::computeForces(ParticleSet& p, const NeighbourList& neighbours
   pair_gradient_.resize(neighbours.pairSlots());
   parallelFor(0, p.soilCount(), [&](std::size_t a) {
     const Vec3& xa = p.position[a];
-    const Vec3& va = p.velocity[a];
+    const VecD va = p.velocity[a].template head<D>();
     const double rho_a = p.density[a];
-    const Mat3 sa = p.stress[a] / (rho_a * rho_a);
+    const MatD sa = p.stress[a].template topLeftCorner<D, D>() / (rho_a * rho_a);
     const bool has_r_a = use_art_stress && has_r[a];
-    Vec3 acc = Vec3::Zero();
+    VecD acc = VecD::Zero();
     std::size_t slot = neighbours.rowStart(a);
     for (int b : neighbours.of(a)) {
       Vec3& cached = pair_gradient_[slot++];
@@ -65,50 +120,60 @@ void SphEquations::computeForces(ParticleSet& p, const NeighbourList& neighbours
       const double d2 = r.squaredNorm();
       if (d2 >= support2) continue;
       const double d = std::sqrt(d2);
-      const Vec3 gW = kernel_.gradient(r, d);
+      const Vec3 gW = kernelGradient(kernel, r, d);
       cached = gW;
+      const VecD g = gW.template head<D>();
       const double rho_b = p.density[b];
-      Mat3 T = sa + p.stress[b] / (rho_b * rho_b);  // eq. 2
-      const double vr = (va - p.velocity[b]).dot(r);
+      MatD T = sa + p.stress[b].template topLeftCorner<D, D>() / (rho_b * rho_b);  // eq. 2
+      const double vr = (va - p.velocity[b].template head<D>()).dot(r.template head<D>());
       if (vr < 0.0) {  // Monaghan (1992) viscosity, approaching pairs only
         const double mu = h * vr / (d2 + 0.01 * h * h);
         const double Pi = (-settings_.viscosity_alpha * sound_speed_ * mu + settings_.viscosity_beta * mu * mu) /
                           (0.5 * (rho_a + rho_b));
-        T.diagonal().array() -= Pi;
+        // As a whole-matrix update (the off-diagonal terms minus an exact zero), not two scalar stores
+        // into T that its packet loads then wait on: the same values, a third of the pair loop's time.
+        T -= Pi * MatD::Identity();
       }
       if (use_art_stress && (has_r_a || has_r[b])) {  // most soil is in compression: skip the pow
-        const double f = kernel_.value(d) / w_spacing_;
-        T += std::pow(f, n_exp) * (p.artificial_stress[a] + p.artificial_stress[b]);
+        const double f = kernel.value(d) / w_spacing_;
+        T += std::pow(f, n_exp) *
+             (p.artificial_stress[a].template topLeftCorner<D, D>() + p.artificial_stress[b].template topLeftCorner<D, D>());
       }
-      acc.noalias() += p.mass[b] * T * gW;
+      acc.noalias() += p.mass[b] * T * g;
     }
-    p.acceleration[a] = acc;
+    p.acceleration[a].setZero();
+    p.acceleration[a].template head<D>() = acc;
   });
 }
 
-void SphEquations::computeStrainRates(ParticleSet& p, const NeighbourList& neighbours) const {
+template <int D>
+void SphEquations::strainRatesOf(ParticleSet& p, const NeighbourList& neighbours) const {
+  using MatD = Eigen::Matrix<double, D, D>;
+  using VecD = Eigen::Matrix<double, D, 1>;
   const double support2 = kernel_.supportRadius() * kernel_.supportRadius();
-  const int dim = domain_.dimension;
   parallelFor(0, p.soilCount(), [&](std::size_t a) {
     const Vec3& xa = p.position[a];
-    const Vec3& va = p.velocity[a];
+    const VecD va = p.velocity[a].template head<D>();
     double drho = 0.0;
-    Mat3 L = Mat3::Zero();
-    Mat3 B = Mat3::Zero();
+    MatD Ld = MatD::Zero();
+    MatD Bd = MatD::Zero();
     std::size_t slot = neighbours.rowStart(a);
     for (int b : neighbours.of(a)) {
-      const Vec3& gW = pair_gradient_[slot++];
+      const VecD g = pair_gradient_[slot++].template head<D>();
       const Vec3 r = domain_.separation(xa, p.position[b]);
       if (r.squaredNorm() >= support2) continue;  // the test computeForces made: the same pairs count
-      const Vec3 vab = va - p.velocity[b];
+      const VecD vab = va - p.velocity[b].template head<D>();
       const double mb = p.mass[b];
       const double Vb = mb / p.density[b];
-      drho += mb * vab.dot(gW);                  // eq. 1
-      L.noalias() -= Vb * vab * gW.transpose();  // sum V_b (v_b - v_a) (x) grad W
-      B.noalias() -= Vb * r * gW.transpose();    // sum V_b (x_b - x_a) (x) grad W, = I when consistent
+      drho += mb * vab.dot(g);                               // eq. 1
+      Ld.noalias() -= Vb * vab * g.transpose();              // sum V_b (v_b - v_a) (x) grad W
+      Bd.noalias() -= Vb * r.template head<D>() * g.transpose();  // sum V_b (x_b - x_a) (x) grad W, = I when consistent
     }
+    Mat3 L = Mat3::Zero(), B = Mat3::Zero();
+    L.topLeftCorner<D, D>() = Ld;
+    B.topLeftCorner<D, D>() = Bd;
     if (settings_.gradient_correction) {
-      if (dim == 2) B(2, 2) = 1.0;
+      if (D == 2) B(2, 2) = 1.0;
       Eigen::FullPivLU<Mat3> lu(B);
       // Fall back to the plain gradient where the support is too sparse to invert.
       if (lu.isInvertible() && std::abs(B.determinant()) > 0.1) L = L * lu.inverse();

@@ -33,6 +33,11 @@ class SphEquations {
   void computeStrainRates(ParticleSet& p, const NeighbourList& neighbours) const;
 
  private:
+  template <int D, class K>
+  void forcesOf(const K& kernel, ParticleSet& p, const NeighbourList& neighbours) const;
+  template <int D>
+  void strainRatesOf(ParticleSet& p, const NeighbourList& neighbours) const;
+
   const SmoothingKernel& kernel_;
   Domain domain_;
   SphSettings settings_;
