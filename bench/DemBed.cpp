@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   std::map<std::string, double> v = {{"nx", 50},         {"ny", 20},       {"nz", 20},      {"steps", 1000},
                                      {"warmup", 20},     {"pitch", 0.995}, {"diameter", 0.01},
                                      {"density", 2500},  {"youngs", 5e7},  {"poisson", 0.3},
-                                     {"restitution", 0.5}, {"friction", 0.5}, {"dt", 1e-5},  {"skin", 0.0015}};
+                                     {"restitution", 0.5}, {"friction", 0.5}, {"dt", 1e-5},  {"skin", 0.0015},
+                                     {"general", 0}};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = std::string(argv[i]).substr(2);
     if (std::string(argv[i]).rfind("--", 0) != 0 || !v.count(key)) {
@@ -38,7 +39,10 @@ int main(int argc, char** argv) {
   const int nx = static_cast<int>(v["nx"]), ny = static_cast<int>(v["ny"]), nz = static_cast<int>(v["nz"]);
   const double d = v["diameter"], a = v["pitch"] * d;
   DemParticles p;
-  const SuperQuadric sphere = SuperQuadric::sphere(0.5 * d);
+  // --general 1: the same spheres as super-quadrics one semi-axis shorter by 1e-9, which takes the
+  // general contact path instead of the sphere fast path (bench/skip_savings.py measures the difference).
+  const SuperQuadric sphere = v["general"] != 0.0 ? SuperQuadric(Vec3(0.5 * d, 0.5 * d, 0.5 * d * (1.0 - 1e-9)), 2.0)
+                                                  : SuperQuadric::sphere(0.5 * d);
   for (int j = 0; j < ny; ++j)
     for (int k = 0; k < nz; ++k)
       for (int i = 0; i < nx; ++i)

@@ -16,7 +16,10 @@ for mu in "${frictions[@]}"; do
 done
 /usr/bin/python3 - "$out" "${frictions[@]}" <<'PY'
 import json, sys
+sys.path.insert(0, "bench")
+import benchinfo
 out, mus = sys.argv[1], sys.argv[2:]
+runs = []
 rows = ["| friction | fraction on slip plane | front speed, first 1 s (m/s) | mean speed 4 s after failure (m/s) | at rest after failure (s) | run-out beyond the toe exit (m) | travel angle (deg) |",
         "|---|---|---|---|---|---|---|",
         "| paper (Figure 6) | about 0.5 | about 2 | 2.5 | about 8 | - | - |"]
@@ -24,10 +27,12 @@ for mu in mus:
     s = json.load(open(f"{out}/mu{mu}/summary.json"))
     r, d = s["runout"], s["deposit"]
     rest = r["time_to_rest_s"]
+    runs.append({"friction": float(mu), "runout": r, "deposit": d})
     rows.append(f"| {mu} | {d['fraction_on_slip_plane']:.2f} | {r['front_speed_initial_m_s']:.2f} | "
                 f"{r['mean_speed_4s_after_failure_m_s']:.2f} | {rest if rest is None else round(rest, 1)} | "
                 f"{r['distance_m']:.1f} | {r['travel_angle_deg']:.1f} |")
 text = "\n".join(rows)
 print(text)
 open(f"{out}/friction_sweep.md", "w").write(text + "\n")
+benchinfo.write_result("landslide_friction_sweep", {"bench": "landslide_friction_sweep", "runs": runs})
 PY

@@ -19,7 +19,10 @@ for r in "${runs[@]}"; do
 done
 /usr/bin/python3 - "$out" "${runs[@]}" <<'PY'
 import json, sys
+sys.path.insert(0, "bench")
+import benchinfo
 out, runs = sys.argv[1], sys.argv[2:]
+rows = []
 lines = ["| run | " + " | ".join(["sph.gravity", "sph.failure", "transition", "dem.runout", "deposit"]) +
          " | total wall s | DEM particle-steps/s | grains | peak RSS MiB |", "|---" * 10 + "|"]
 for r in runs:
@@ -27,6 +30,9 @@ for r in runs:
     wall, rss = open(f"{out}/{r}.time").read().split()
     w = {p["name"]: p["wall_time_s"] for p in s["phases"]}
     dem = s.get("dem", {})
+    rows.append({"run": r, "phases_wall_s": w, "total_wall_s": float(wall), "peak_rss_mib": int(rss) / 1024,
+                 "dem_particle_steps_per_second": dem.get("particle_steps_per_second"),
+                 "grains": s.get("transition", {}).get("grains")})
     cells = [f"{w[n]:.1f}" if n in w else "-" for n in ["sph.gravity", "sph.failure", "transition", "dem.runout", "deposit"]]
     lines.append(f"| {r} | " + " | ".join(cells) +
                  f" | {float(wall):.1f} | {dem.get('particle_steps_per_second', 0):.3g} |"
@@ -34,4 +40,6 @@ for r in runs:
 text = "\n".join(lines)
 print(text)
 open(f"{out}/phases.md", "w").write(text + "\n")
+benchinfo.write_result("landslide_phases", {"bench": "landslide_phases", "scene": "data/scenes/zienkiewicz_landslide.yaml",
+                                            "runs": rows})
 PY

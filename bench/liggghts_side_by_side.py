@@ -15,13 +15,15 @@ dt 1e-5 s, a floor and two side walls, periodic in z. Never part of CI.
 """
 import json
 import os
-import platform
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import benchinfo  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -71,21 +73,8 @@ run {steps}
 """
 
 
-def machine():
-    cpu = ""
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True).stdout.strip()
-    gxx = subprocess.run(["g++", "--version"], capture_output=True, text=True).stdout.splitlines()[:1]
-    lig = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "liggghts"], capture_output=True, text=True).stdout
-    return {"cores": os.cpu_count(), "cpu": cpu, "compiler": gxx[0] if gxx else "", "flags": "Release (-O3)",
-            "commit": commit, "liggghts_package": lig, "platform": platform.platform()}
+def liggghts_version():
+    return subprocess.run(["dpkg-query", "-W", "-f=${Version}", "liggghts"], capture_output=True, text=True).stdout
 
 
 def run_ours(build, pitch, steps, threads):
@@ -167,9 +156,9 @@ def main():
         lo, hi = ranges.get(key, (row["ratio"], row["ratio"]))
         ranges[key] = (min(lo, row["ratio"]), max(hi, row["ratio"]))
     doc = {"bench": "liggghts_side_by_side", "bed": BED, "cases": CASES, "steps": steps, "repeat": repeat,
-           "machine": machine(), "ratio_range": {k: {"min": lo, "max": hi} for k, (lo, hi) in ranges.items()},
+           "liggghts_package": liggghts_version(), "ratio_range": {k: {"min": lo, "max": hi} for k, (lo, hi) in ranges.items()},
            "results": results}
-    (out_dir / "liggghts_side_by_side.json").write_text(json.dumps(doc, indent=2) + "\n")
+    benchinfo.write_result("liggghts_side_by_side", doc, out_dir)
     print(f"wrote {out_dir / 'liggghts_side_by_side.json'}")
 
 

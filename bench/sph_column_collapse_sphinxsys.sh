@@ -16,19 +16,19 @@ build/bin/landslide run data/scenes/column_collapse.yaml --out "$out/run" --forc
   --set material.poisson_ratio=0.3 --set material.friction_angle=21.9 --set material.dilatancy_angle=0 \
   --set loading.initial_stress=none --set time.cfl=0.4 --set time.end=0.8 --set time.rest_speed=0 \
   --set geometry.wall_height=0.15 --set output.interval=0.1 > /dev/null
-/usr/bin/python3 - "$out/run/summary.json" "$(git rev-parse --short HEAD)" <<'PY'
-import json, sys, os, platform, pathlib
+/usr/bin/python3 - "$out/run/summary.json" <<'PY'
+import json, sys
+sys.path.insert(0, "bench")
+import benchinfo
 s = json.load(open(sys.argv[1]))
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "")
-res = {"bench": "sph_column_collapse_sphinxsys", "commit": sys.argv[2],
-       "machine": {"cores": os.cpu_count(), "cpu": cpu, "system": platform.platform()},
+res = {"bench": "sph_column_collapse_sphinxsys",
        "soil_particles": s["particles"]["soil"], "steps": s["steps"], "threads": s["threads"],
        "wall_time_s": s["wall_time_s"], "simulated_time_s": s["simulated_time_s"],
        "particle_steps_per_second": s["particle_steps_per_second"],
        "particle_steps_per_second_per_core": s["particle_steps_per_second"] / s["threads"],
        "normalised_runout": s["runout"]["normalised"],
        "sphinxsys_quoted": {"particle_steps_per_second_per_core": 0.37e6, "wall_time_s": 260, "normalised_runout": 1.1}}
-pathlib.Path("bench/results/sph_column_collapse_sphinxsys.json").write_text(json.dumps(res, indent=2) + "\n")
+benchinfo.write_result("sph_column_collapse_sphinxsys", res)
 q = res["sphinxsys_quoted"]
 print(f"ours: {res['soil_particles']} soil particles, {res['steps']} steps, {res['threads']} threads, "
       f"{res['wall_time_s']:.0f} s wall, {res['particle_steps_per_second']:.3g} soil particle-steps/s "

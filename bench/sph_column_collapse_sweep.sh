@@ -22,8 +22,10 @@ for a in 0.5 1 2; do
       --set sph.spacing="$dx" --set time.end=3 --set output.interval=0.1 "$@" > /dev/null || true
   done
 done
-/usr/bin/python3 - "$out" "$(git rev-parse --short HEAD)" <<'PY'
-import json, sys, pathlib, platform, os, subprocess
+/usr/bin/python3 - "$out" <<'PY'
+import json, sys, pathlib
+sys.path.insert(0, "bench")
+import benchinfo
 out = pathlib.Path(sys.argv[1])
 rows = []
 for d in sorted(out.iterdir()):
@@ -40,10 +42,7 @@ for d in sorted(out.iterdir()):
                  "rest_reached": s["rest"]["reached"], "rest_time_s": s["rest"]["time_s"], "status": s["status"],
                  "soil_particles": s["particles"]["soil"], "steps": s["steps"], "wall_time_s": s["wall_time_s"],
                  "particle_steps_per_second": s["particle_steps_per_second"], "threads": s["threads"]})
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "")
-res = {"bench": "sph_column_collapse", "commit": sys.argv[2], "machine": {"cores": os.cpu_count(), "cpu": cpu,
-       "system": platform.platform()}, "runs": rows}
-pathlib.Path("bench/results/sph_column_collapse.json").write_text(json.dumps(res, indent=2) + "\n")
+benchinfo.write_result("sph_column_collapse", {"bench": "sph_column_collapse", "runs": rows})
 fmt = lambda v: "  n/a" if v is None else f"{v:5.2f}"
 print(f"{'a':>4s} {'dx m':>7s} {'(L-L0)/L0':>9s} {'Lube':>5s} {'Laj':>5s} {'L/L0':>5s} {'Nguyen':>6s} {'H0/Hinf':>7s} {'Nguyen':>6s} {'rest s':>6s} {'N':>6s} {'p-steps/s':>9s} {'wall s':>6s}")
 for x in sorted(rows, key=lambda x: (x["aspect_ratio"], -x["spacing_m"])):

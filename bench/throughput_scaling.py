@@ -18,6 +18,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import benchinfo  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 
 # (label, grains across x, y, z, steps): about 2 x 10^7 particle-steps each, fewer at 10^6.
@@ -78,11 +81,8 @@ def main():
             costs = [r["cost_us_per_particle_step"] for r in rows if r["model"] == model and r["threads"] == threads]
             spread[f"{model}_{threads}_threads"] = {"min_us": min(costs), "max_us": max(costs),
                                                     "max_over_min": max(costs) / min(costs)}
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True).stdout.strip()
-    doc = {"bench": "throughput_scaling", "commit": commit, "cores": os.cpu_count(), "runs": rows,
-           "cost_spread": spread}
-    (out_dir / "throughput_scaling.json").write_text(json.dumps(doc, indent=2) + "\n")
+    doc = {"bench": "throughput_scaling", "cores": os.cpu_count(), "runs": rows, "cost_spread": spread}
+    benchinfo.write_result("throughput_scaling", doc, out_dir)
     try:
         import matplotlib
         matplotlib.use("Agg")

@@ -1,0 +1,85 @@
+"""What every bench result carries: the machine, the compiler and flags of the build, and the commit.
+
+    import benchinfo
+    benchinfo.write_result("name", payload)      # bench/results/name.json with "machine" added
+
+The build facts come from build/CMakeCache.txt (the build the benches run), the CPU from /proc/cpuinfo.
+"""
+import json
+import os
+import pathlib
+import platform
+import re
+import subprocess
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+RESULTS = ROOT / "bench" / "results"
+
+
+def _cache(build):
+    values = {}
+    try:
+        for line in (build / "CMakeCache.txt").read_text().splitlines():
+            m = re.match(r"^([A-Za-z_]+):[A-Z]+=(.*)$", line)
+            if m:
+                values[m.group(1)] = m.group(2)
+    except OSError:
+        pass
+    return values
+
+
+def _run(cmd):
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def machine_info(build=None):
+    build = pathlib.Path(build) if build else ROOT / "build"
+    cache = _cache(build)
+    cpu = ""
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    compiler = cache.get("CMAKE_CXX_COMPILER", "")
+    version = _run([compiler, "--version"]).splitlines()[0] if compiler else ""
+    build_type = cache.get("CMAKE_BUILD_TYPE", "")
+    flags = " ".join(x for x in [cache.get("CMAKE_CXX_FLAGS", ""),
+                                 cache.get("CMAKE_CXX_FLAGS_" + build_type.upper(), "")] if x)
+    mem_kib = 0
+    try:
+        for line in open("/proc/meminfo"):
+            if line.startswith("MemTotal"):
+                mem_kib = int(line.split()[1])
+    except OSError:
+        pass
+    return {
+        "cores": os.cpu_count(),
+        "cpu_model": cpu,
+        "memory_gib": round(mem_kib / 1024 ** 2, 1),
+        "os": platform.platform(),
+        "compiler": version or compiler,
+        "build_type": build_type,
+        "flags": flags,
+        "commit": _run(["git", "rev-parse", "HEAD"]),
+        "tree_modified": bool(_run(["git", "status", "--porcelain", "--untracked-files=no"])),
+        "omp_num_threads": os.environ.get("OMP_NUM_THREADS"),
+    }
+
+
+def write_result(name, payload, out=None):
+    """Writes OUT/name.json (default bench/results) with the machine info, atomically; returns its path."""
+    out = pathlib.Path(out) if out else RESULTS
+    out.mkdir(parents=True, exist_ok=True)
+    doc = dict(payload)
+    doc["machine"] = machine_info()
+    path = out / (name + ".json")
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(doc, indent=2) + "\n")
+    os.replace(tmp, path)
+    return path
