@@ -86,33 +86,13 @@ Result wave(int dimension, double spacing) {
   constexpr double H = 10.0;
   SolverSettings s = landslide::testing::flatColumn(dimension, H, 2.0, spacing);
   s.geometry.width = std::max(s.geometry.width, 7.0 * spacing);
-  s.loading.mode = LoadingMode::Dynamic;
-  s.sph.viscosity_alpha = 0.05;  // as the validation test: light, the period must not depend on it
-  SphSolver solver(s);
+  const auto ring = landslide::testing::ringElasticColumn(s, H);
   Result r;
-  r.expected = 4.0 * H / s.material.pWaveSpeed();
-  const ParticleSet& p = solver.particles();
-  std::vector<std::size_t> top;
-  for (std::size_t a = 0; a < p.soilCount(); ++a)
-    if (p.initial_position[a].y() > H - spacing) top.push_back(a);
-  std::vector<double> t, u;
-  while (solver.time() < 5.0 * r.expected) {
-    solver.step();
-    double sum = 0.0;
-    for (std::size_t a : top) sum += p.position[a].y() - p.initial_position[a].y();
-    t.push_back(solver.time());
-    u.push_back(sum / top.size());
-  }
-  double mean = 0.0;
-  for (double x : u) mean += x;
-  mean /= u.size();
-  std::vector<double> up;  // upward crossings of the mean, interpolated
-  for (std::size_t i = 1; i < u.size(); ++i)
-    if (u[i - 1] < mean && u[i] >= mean) up.push_back(t[i - 1] + (mean - u[i - 1]) / (u[i] - u[i - 1]) * (t[i] - t[i - 1]));
-  r.particles = p.soilCount();
-  r.steps = solver.stepCount();
-  if (up.size() >= 2) {
-    r.measured = (up.back() - up.front()) / (up.size() - 1);
+  r.expected = ring.expected;
+  r.particles = ring.particles;
+  r.steps = ring.steps;
+  if (ring.crossings >= 2) {
+    r.measured = ring.period;
     r.error_max = std::abs(r.measured / r.expected - 1.0);
   }
   return r;

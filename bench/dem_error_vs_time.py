@@ -97,23 +97,10 @@ def plot(res, path):
 
 
 def main():
-    argv = sys.argv[1:]
-    out, runs, build, quick, seeds = benchinfo.RESULTS, Path("/tmp/landslide-dem-error-vs-time"), ROOT / "build", False, 3
-    while argv:
-        a = argv.pop(0)
-        if a == "--runs":
-            runs = Path(argv.pop(0))
-        elif a == "--build":
-            build = Path(argv.pop(0))
-        elif a == "--quick":
-            quick, seeds = True, 1
-        elif a == "--seeds":
-            seeds = int(argv.pop(0))
-        else:
-            out = Path(a)
-    if not (build / "bin" / "landslide").exists():
-        sys.exit(f"error: {build}/bin/landslide is missing (bash scripts/build.sh); nothing was written")
-    runs.mkdir(parents=True, exist_ok=True)
+    o = benchinfo.options("dem_error_vs_time.py", "/tmp/landslide-dem-error-vs-time", ["landslide"],
+                          {"--quick": (None, False), "--seeds": (int, 3)})
+    out, runs, build, quick = o["out"], o["runs"], o["build"], o["quick"]
+    seeds = 1 if quick else o["seeds"]
     resolution = [point(build, runs, n, 0.1, 1 if n >= 30 else seeds) for n in (RESOLUTIONS[:4] if quick else RESOLUTIONS)]
     fractions = [0.1, 0.3] if quick else FRACTIONS
     time_step = [point(build, runs, MIDDLE, f, seeds) for f in fractions]

@@ -76,22 +76,9 @@ def saving(with_, without):
 
 
 def main():
-    argv = sys.argv[1:]
-    out, runs, build, repeat = benchinfo.RESULTS, Path("/tmp/landslide-skip-savings"), ROOT / "build", 2
-    while argv:
-        a = argv.pop(0)
-        if a == "--runs":
-            runs = Path(argv.pop(0))
-        elif a == "--build":
-            build = Path(argv.pop(0))
-        elif a == "--repeat":
-            repeat = int(argv.pop(0))
-        else:
-            out = Path(a)
-    for exe in ("landslide", "bench_dem_bed"):
-        if not (build / "bin" / exe).exists():
-            sys.exit(f"error: {build}/bin/{exe} is missing (bash scripts/build.sh); nothing was written")
-    runs.mkdir(parents=True, exist_ok=True)
+    o = benchinfo.options("skip_savings.py", "/tmp/landslide-skip-savings", ["landslide", "bench_dem_bed"],
+                          {"--repeat": (int, 2)})
+    out, runs, build, repeat = o["out"], o["runs"], o["build"], o["repeat"]
     res = {"bench": "skip_savings"}
 
     # 1. Stage-1 reuse.

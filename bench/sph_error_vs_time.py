@@ -142,22 +142,9 @@ def plot(res, path):
 
 
 def main():
-    argv = sys.argv[1:]
-    out, runs, build, quick = benchinfo.RESULTS, Path("/tmp/landslide-sph-error-vs-time"), ROOT / "build", False
-    while argv:
-        a = argv.pop(0)
-        if a == "--runs":
-            runs = Path(argv.pop(0))
-        elif a == "--build":
-            build = Path(argv.pop(0))
-        elif a == "--quick":
-            quick = True
-        else:
-            out = Path(a)
-    for exe in ("landslide", "bench_sph_convergence"):
-        if not (build / "bin" / exe).exists():
-            sys.exit(f"error: {build}/bin/{exe} is missing (bash scripts/build.sh); nothing was written")
-    runs.mkdir(parents=True, exist_ok=True)
+    o = benchinfo.options("sph_error_vs_time.py", "/tmp/landslide-sph-error-vs-time",
+                          ["landslide", "bench_sph_convergence"], {"--quick": (None, False)})
+    out, runs, build, quick = o["out"], o["runs"], o["build"], o["quick"]
     plane = PLANE[:4] if quick else PLANE
     slice_ = SLICE[:2] if quick else SLICE
 
