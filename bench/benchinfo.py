@@ -86,13 +86,15 @@ def write_result(name, payload, out=None):
 
 
 def options(name, runs_default, executables, extra=None):
-    """The options every bench script takes: [OUT] (default bench/results), --runs DIR (its runs, reused
-    when there), --build DIR (default build), and `extra` ({"--flag": (type or None for a switch,
-    default)}). Checks that the executables are built. Returns a dict (keys without the dashes)."""
+    """The options every bench script takes: [OUT] (default bench/results), --build DIR (default build),
+    --runs DIR (its runs, reused when there; only where runs_default is given), and `extra`
+    ({"--flag": (type or None for a switch, default)}). Checks that the executables are built. Returns a
+    dict (keys without the dashes)."""
     import argparse
     p = argparse.ArgumentParser(prog=f"bench/{name}")
     p.add_argument("out", nargs="?", type=pathlib.Path, default=RESULTS)
-    p.add_argument("--runs", type=pathlib.Path, default=pathlib.Path(runs_default))
+    if runs_default is not None:
+        p.add_argument("--runs", type=pathlib.Path, default=pathlib.Path(runs_default))
     p.add_argument("--build", type=pathlib.Path, default=ROOT / "build")
     for flag, (kind, default) in (extra or {}).items():
         if kind is None:
@@ -103,5 +105,6 @@ def options(name, runs_default, executables, extra=None):
     for exe in executables:
         if not (o["build"] / "bin" / exe).exists():
             raise SystemExit(f"error: {o['build']}/bin/{exe} is missing (bash scripts/build.sh); nothing was written")
-    o["runs"].mkdir(parents=True, exist_ok=True)
+    if runs_default is not None:
+        o["runs"].mkdir(parents=True, exist_ok=True)
     return o

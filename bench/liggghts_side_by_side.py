@@ -109,23 +109,11 @@ def run_liggghts(work, pitch, steps, ranks):
 
 
 def main():
-    argv = sys.argv[1:]
-    out_dir, steps, repeat, build = ROOT / "bench" / "results", 1000, 1, ROOT / "build"
-    while argv:
-        a = argv.pop(0)
-        if a == "--steps":
-            steps = int(argv.pop(0))
-        elif a == "--repeat":
-            repeat = int(argv.pop(0))
-        elif a == "--build":
-            build = Path(argv.pop(0))
-        else:
-            out_dir = Path(a)
+    o = benchinfo.options("liggghts_side_by_side.py", None, ["bench_dem_bed"],
+                          {"--steps": (int, 1000), "--repeat": (int, 1)})
+    out_dir, steps, repeat, build = o["out"], o["steps"], o["repeat"], o["build"]
     if shutil.which("liggghts") is None:
         sys.exit("error: liggghts is not installed (apt-get install liggghts); nothing was written")
-    if not (build / "bin" / "bench_dem_bed").exists():
-        sys.exit(f"error: {build}/bin/bench_dem_bed is missing (bash scripts/build.sh); nothing was written")
-    out_dir.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="liggghts_side_by_side_"))
     results = []
     for run, case, pitch, cores in [(r, c, p, k) for r in range(repeat) for c, p in CASES.items() for k in (1, 2)]:

@@ -21,6 +21,7 @@ Timed cases run alternately, --repeat times (default 2), alone on the machine; t
 time and the saving is the ratio of the medians. Writes OUT/skip_savings.json (default bench/results).
 About 10 minutes on 2 cores. Never part of CI.
 """
+import functools
 import json
 import statistics
 import subprocess
@@ -51,10 +52,17 @@ def decision(s):
     return {"failed": f.get("detected"), "decided_by": f.get("decided_by"), "time_s": f.get("time_s")}
 
 
-def bed(build, extra):
+def slope_run(build, sets, out):
+    """A timed run of the reference slope with `sets` (KEY=VALUE): its wall time, decision and steps."""
+    wall, s = landslide(build, ["run", str(SLOPE)] + [a for kv in sets for a in ("--set", kv)], out)
+    return wall, {"decision": decision(s), "simulated_s": s.get("simulated_time_s"), "steps": s.get("steps")}
+
+
+def bed_run(build, extra):
+    """bench_dem_bed's dense bed, 300 steps: its timed steps' wall time and its JSON line."""
     cmd = [str(build / "bin" / "bench_dem_bed"), "--steps", "300"] + extra
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    return json.loads(out.strip().splitlines()[-1])
+    j = json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.strip().splitlines()[-1])
+    return j["wall_s"], j
 
 
 def alternate(repeat, cases):
@@ -128,9 +136,8 @@ def main():
     print("3. early stop on the failure decision", flush=True)
     res["early_stop"] = {}
     for c in (3000, 4500):
-        cases = {f"stop_{flag}": (lambda flag=flag: (lambda w, s: (w, {"decision": decision(s), "simulated_s": s.get("simulated_time_s"), "steps": s.get("steps")}))(
-            *landslide(build, ["run", str(SLOPE), "--set", f"material.cohesion={c}", "--set", f"failure.stop_on_decision={flag}"],
-                       runs / f"stop-{flag}-{c}"))) for flag in ("true", "false")}
+        cases = {f"stop_{flag}": functools.partial(slope_run, build, [f"material.cohesion={c}", f"failure.stop_on_decision={flag}"],
+                                                   runs / f"stop-{flag}-{c}") for flag in ("true", "false")}
         r = alternate(repeat, cases)
         r["saving"] = saving(r["stop_true"], r["stop_false"])
         r["decisions_agree"] = r["stop_true"]["detail"]["decision"]["failed"] == r["stop_false"]["detail"]["decision"]["failed"]
@@ -138,17 +145,15 @@ def main():
 
     # 4. Sphere fast path, 5. neighbour-list reuse (DEM).
     print("4./5. DEM bed: sphere fast path, Verlet skin", flush=True)
-    r = alternate(repeat, {
-        "spheres": lambda: (lambda j: (j["wall_s"], j))(bed(build, [])),
-        "general_superquadric": lambda: (lambda j: (j["wall_s"], j))(bed(build, ["--general", "1"])),
-        "no_skin": lambda: (lambda j: (j["wall_s"], j))(bed(build, ["--skin", "0"])),
-    })
+    r = alternate(repeat, {"spheres": functools.partial(bed_run, build, []),
+                           "general_superquadric": functools.partial(bed_run, build, ["--general", "1"]),
+                           "no_skin": functools.partial(bed_run, build, ["--skin", "0"])})
     res["sphere_fast_path"] = {"spheres": r["spheres"], "general_superquadric": r["general_superquadric"],
                                "saving": saving(r["spheres"], r["general_superquadric"])}
     res["neighbour_list_reuse_dem"] = {"skin": r["spheres"], "no_skin": r["no_skin"], "saving": saving(r["spheres"], r["no_skin"])}
     print("5. SPH neighbour skin", flush=True)
-    cases = {f"skin_{k}": (lambda k=k: (lambda w, s: (w, {"decision": decision(s), "steps": s.get("steps")}))(
-        *landslide(build, ["run", str(SLOPE), "--set", f"sph.neighbour_skin={k}"], runs / f"skin-{k}"))) for k in ("0.25", "0")}
+    cases = {f"skin_{k}": functools.partial(slope_run, build, [f"sph.neighbour_skin={k}"], runs / f"skin-{k}")
+             for k in ("0.25", "0")}
     r = alternate(repeat, cases)
     r["saving"] = saving(r["skin_0.25"], r["skin_0"])
     res["neighbour_list_reuse_sph"] = r

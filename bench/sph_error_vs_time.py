@@ -21,7 +21,6 @@ and the slice at 1.0 and 0.5 m, about 15). Never part of CI.
 """
 import json
 import math
-import os
 import subprocess
 import sys
 import time
@@ -81,9 +80,8 @@ def search(build, runs, dimension, h, low, high, tolerance, suffix=""):
 
 
 def convergence(build, which, dimension, h):
-    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", str(os.cpu_count())))
     out = subprocess.run([str(build / "bin" / "bench_sph_convergence"), "--case", which, "--dimension",
-                          str(dimension), "--spacing", repr(h)], capture_output=True, text=True, check=True, env=env)
+                          str(dimension), "--spacing", repr(h)], capture_output=True, text=True, check=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 

@@ -37,19 +37,9 @@ def run(cmd, threads):
 
 
 def main():
-    argv = sys.argv[1:]
-    out_dir, build, quick = ROOT / "bench" / "results", ROOT / "build", False
-    while argv:
-        a = argv.pop(0)
-        if a == "--build":
-            build = Path(argv.pop(0))
-        elif a == "--quick":
-            quick = True
-        else:
-            out_dir = Path(a)
-    for exe in ("bench_dem_bed", "bench_sph_throughput"):
-        if not (build / "bin" / exe).exists():
-            sys.exit(f"error: {build}/bin/{exe} is missing (bash scripts/build.sh); nothing was written")
+    o = benchinfo.options("throughput_scaling.py", None, ["bench_dem_bed", "bench_sph_throughput"],
+                          {"--quick": (None, False)})
+    out_dir, build, quick = o["out"], o["build"], o["quick"]
     out_dir.mkdir(parents=True, exist_ok=True)
     cases = []
     for nx, ny, nz, steps in DEM_SIZES[: 3 if quick else 4]:

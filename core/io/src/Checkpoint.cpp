@@ -96,6 +96,7 @@ SolverState readSphState(hid_t f, const std::filesystem::path& path) {
   }
   return s;
 }
+
 }  // namespace
 
 void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
@@ -117,7 +118,6 @@ void writeCheckpoint(const std::filesystem::path& path, const Checkpoint& c) {
     }
   });
 }
-
 
 Checkpoint readCheckpoint(const std::filesystem::path& path) {
   const OpenedCheckpoint opened = openCheckpoint(path);
@@ -157,6 +157,5 @@ Checkpoint readCheckpoint(const std::filesystem::path& path) {
   if (!c.sph && !c.pipeline) throw CheckpointError(path.string() + ": checkpoint holds no particles");
   return c;
 }
-
 
 }  // namespace landslide::io

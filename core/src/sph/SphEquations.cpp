@@ -69,12 +69,6 @@ void withKernelClass(const SmoothingKernel& k, Fn&& fn) {
   else fn(k);
 }
 
-// grad W of SmoothingKernel::gradient, on the kernel's own class.
-template <class K>
-Vec3 kernelGradient(const K& k, const Vec3& r_ab, double r) {
-  return r > 1e-12 * k.smoothingLength() ? Vec3(k.derivative(r) / r * r_ab) : Vec3::Zero();
-}
-
 }  // namespace
 
 // The pair loops are written once for the D x D block that acts: in plane strain (D = 2) every z
@@ -120,7 +114,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
       const double d2 = r.squaredNorm();
       if (d2 >= support2) continue;
       const double d = std::sqrt(d2);
-      const Vec3 gW = kernelGradient(kernel, r, d);
+      const Vec3 gW = SmoothingKernel::gradientOf(kernel, r, d);
       cached = gW;
       const VecD g = gW.template head<D>();
       const double rho_b = p.density[b];

@@ -24,8 +24,12 @@ class SmoothingKernel {
   virtual double derivative(double r) const = 0;  // dW/dr
 
   // Gradient with respect to x_a of W(|x_a - x_b|), given r_ab = x_a - x_b and r = |r_ab|.
-  Vec3 gradient(const Vec3& r_ab, double r) const {
-    return r > 1e-12 * h_ ? Vec3(derivative(r) / r * r_ab) : Vec3::Zero();
+  Vec3 gradient(const Vec3& r_ab, double r) const { return gradientOf(*this, r_ab, r); }
+  // The same gradient on a kernel's own class K: where K is final, its derivative is called (and
+  // inlined) without the vtable, as the SPH pair loops do.
+  template <class K>
+  static Vec3 gradientOf(const K& kernel, const Vec3& r_ab, double r) {
+    return r > 1e-12 * kernel.smoothingLength() ? Vec3(kernel.derivative(r) / r * r_ab) : Vec3::Zero();
   }
 
  protected:
