@@ -168,6 +168,23 @@ std::optional<SceneValue> convert(const KeySpec& k, const Located& at, std::vect
   return std::nullopt;
 }
 
+// Keys whose default is another key's value (the scene's `~` default): {key, the key it copies}.
+constexpr std::pair<const char*, const char*> kDerivedDefaults[] = {
+    {"material.dilatancy_angle", "material.friction_angle"},
+    {"geometry.wall_friction_angle", "material.friction_angle"},
+};
+bool derivedDefault(const std::string& key) {
+  for (const auto& d : kDerivedDefaults)
+    if (key == d.first) return true;
+  return false;
+}
+
+ParticleKind wallKind(const std::string& choice) {
+  if (choice == "roller") return ParticleKind::RollerWall;
+  if (choice == "friction") return ParticleKind::FrictionWall;
+  return ParticleKind::FixedWall;
+}
+
 }  // namespace
 
 Scene Scene::load(const std::string& path, const std::vector<std::string>& overrides) {
@@ -219,7 +236,7 @@ Scene Scene::parse(const std::string& yaml_text, const std::string& origin,
   for (const KeySpec& k : sceneKeys()) {
     auto it = leaves.find(k.path);
     if (it == leaves.end() || it->second.node.IsNull()) {
-      if (k.path == "material.dilatancy_angle") continue;  // derived below
+      if (derivedDefault(k.path)) continue;  // derived below
       if (it != leaves.end() && it->second.node.IsNull()) {
         errors.push_back(it->second.where + ": " + k.path + " has no value; allowed: " + describeAllowed(k));
         continue;
@@ -233,13 +250,19 @@ Scene Scene::parse(const std::string& yaml_text, const std::string& origin,
   }
   if (!errors.empty()) throw SceneError(errors);
 
-  // Derived default: beta = alpha as in the paper.
-  bool have_psi = false;
-  for (auto& [p, v] : scene.values_) have_psi |= p == "material.dilatancy_angle";
-  if (!have_psi) {
-    auto pos = std::find_if(scene.values_.begin(), scene.values_.end(),
-                            [](const auto& e) { return e.first == "material.hardening"; });
-    scene.values_.insert(pos, {"material.dilatancy_angle", scene.number("material.friction_angle")});
+  // Derived defaults, in the schema's order: beta = alpha as in the paper; a friction wall as rough as
+  // the soil (it fails in the soil next to it).
+  for (const auto& [key, from] : kDerivedDefaults) {
+    bool have = false;
+    for (auto& [p, v] : scene.values_) have |= p == key;
+    if (have) continue;
+    const auto& keys = sceneKeys();
+    auto spec = std::find_if(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.path == key; });
+    auto pos = scene.values_.end();
+    for (++spec; spec != keys.end() && pos == scene.values_.end(); ++spec)
+      pos = std::find_if(scene.values_.begin(), scene.values_.end(),
+                         [&](const auto& e) { return e.first == spec->path; });
+    scene.values_.insert(pos, {key, scene.number(from)});
   }
 
   // Checks across keys.
@@ -419,8 +442,9 @@ SolverSettings Scene::solverSettings() const {
                                                                    : 3.0 * s.geometry.slopeHeight();
     s.geometry.surface.back().first += floor;
   }
-  s.discretisation.end_walls = str("geometry.end_walls") == "no_slip" ? ParticleKind::FixedWall : ParticleKind::RollerWall;
-  s.discretisation.base_wall = str("geometry.base_wall") == "roller" ? ParticleKind::RollerWall : ParticleKind::FixedWall;
+  s.discretisation.end_walls = wallKind(str("geometry.end_walls"));
+  s.discretisation.base_wall = wallKind(str("geometry.base_wall"));
+  s.discretisation.wall_friction_angle = number("geometry.wall_friction_angle");
   s.discretisation.wall_height = number("geometry.wall_height");
   s.constitutive_model = str("material.model");
   auto& m = s.material;

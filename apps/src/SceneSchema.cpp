@@ -37,10 +37,14 @@ std::vector<KeySpec> buildKeys() {
                {}, "m", "ground-surface polyline [[x, y], ...] left to right (x never decreasing; a vertical face is two "
                "points with the same x), every y at or above geometry.base"});
   k.push_back(number("geometry.base", "0", std::nullopt, std::nullopt, "m", "elevation of the fixed base"));
-  k.push_back(choice("geometry.base_wall", "no_slip", {"no_slip", "roller"},
-                     "the base: no_slip (fixed) or roller (free slip along it)"));
-  k.push_back(choice("geometry.end_walls", "roller", {"roller", "no_slip"},
-                     "both end walls: roller (free slip, no normal motion) or no_slip (fixed)"));
+  k.push_back(choice("geometry.base_wall", "no_slip", {"no_slip", "roller", "friction"},
+                     "the base: no_slip (fixed), roller (free slip along it) or friction (Coulomb friction of "
+                     "geometry.wall_friction_angle along it)"));
+  k.push_back(choice("geometry.end_walls", "roller", {"roller", "no_slip", "friction"},
+                     "both end walls: roller (free slip, no normal motion), no_slip (fixed) or friction (Coulomb)"));
+  k.push_back(number("geometry.wall_friction_angle", "~", 0.0, 90.0, "deg",
+                     "friction angle of the friction walls (mu = tan of it); default: material.friction_angle",
+                     true, false));
   k.push_back(number("geometry.wall_height", "0", 0.0, std::nullopt, "m",
                      "height of both end walls above the base (a tank); 0: the surface at that end plus two spacings"));
   k.push_back(positive("geometry.width", "3.0", "m",

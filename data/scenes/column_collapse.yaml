@@ -11,7 +11,13 @@
 # - E = 0.84 MPa, nu = 0.3: a soft elastic modulus, as Bui et al. chose it; the deposit does not depend
 #   on E once the elastic strains are small (rho g H0 / E = 0.24% here), and a low E gives a slow P
 #   wave and so a long time step.
-# - no-slip base (rods do not slide over the tank's floor), free-slip (roller) tank walls (glass).
+# - a friction base of the rods' own friction angle (geometry.base_wall: friction, wall_friction_angle
+#   defaulting to material.friction_angle: the rough floor fails in the rods next to it), free-slip
+#   (roller) tank walls (glass). Not no_slip: a no-slip wall resists only through the soil's shear stress
+#   next to it and the artificial viscosity, and the spreading front is a stress-free sheet (extension
+#   puts it at the yield cone's apex), so on a no-slip floor the front slid further the finer the
+#   spacing (normalised run-out 1.29, 1.38, 1.55 at dx = 10, 5, 2.5 mm, the finest into the end wall);
+#   the friction wall holds the sheet's weight whatever its stress and brakes it by mu g.
 # - dilatancy 0: the failure plane forms at Roscoe's 45 + psi/2 = 45 deg, not Rankine's 45 + phi/2 =
 #   54.9 deg (which an associated material, dilatancy_angle = friction_angle, gives; see
 #   tests/validation/ColumnCollapseTest.cpp).
@@ -21,7 +27,7 @@ dimension: 2
 geometry:
   surface: [[0, 0.1], [0.2, 0.1], [0.2, 0], [0.5, 0]]
   base: 0
-  base_wall: no_slip
+  base_wall: friction
   end_walls: roller
   wall_height: 0.15
 material:

@@ -10,6 +10,7 @@ add_executable(validation_tests
   TensileInstabilityTest.cpp
   SliceCriticalCohesionTest.cpp
   ColumnCollapseTest.cpp
+  FrictionWallTest.cpp
 )
 target_link_libraries(validation_tests PRIVATE Landslide::core GTest::gtest_main)
 gtest_discover_tests(validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation)

@@ -14,6 +14,9 @@ enum class ParticleKind : std::uint8_t {
   Soil,        // the continuum being simulated
   FixedWall,   // no-slip base
   RollerWall,  // no normal motion, free tangential (slope ends)
+  // No normal motion; along it Coulomb friction on the wall's own push: a tangential traction at most
+  // mu times the normal one, sticking below it (a rough tank floor under a granular flow).
+  FrictionWall,
 };
 
 }  // namespace landslide

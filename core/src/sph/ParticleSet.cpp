@@ -9,6 +9,7 @@ void ParticleSet::add(ParticleKind k, const Vec3& x, double m, double rho, const
     if (soil_count_ != size()) throw std::logic_error("ParticleSet: soil added after boundary particles");
     ++soil_count_;
   }
+  has_friction_walls_ |= k == ParticleKind::FrictionWall;
   id.push_back(static_cast<std::int64_t>(size()));
   kind.push_back(k);
   position.push_back(x);
@@ -16,6 +17,7 @@ void ParticleSet::add(ParticleKind k, const Vec3& x, double m, double rho, const
   velocity.push_back(Vec3::Zero());
   acceleration.push_back(Vec3::Zero());
   wall_normal.push_back(normal);
+  wall_push.push_back(Vec3::Zero());
   mass.push_back(m);
   density.push_back(rho);
   density_rate.push_back(0.0);

@@ -76,8 +76,9 @@ void withKernelClass(const SmoothingKernel& k, Fn&& fn) {
 // exact zeros to the in-plane sums. Skipping them leaves those sums bitwise the same.
 void SphEquations::computeForces(ParticleSet& p, const NeighbourList& neighbours) const {
   withKernelClass(kernel_, [&](const auto& k) {
-    if (domain_.dimension == 2) forcesOf<2>(k, p, neighbours);
-    else forcesOf<3>(k, p, neighbours);
+    const bool fw = p.hasFrictionWalls();
+    if (domain_.dimension == 2) fw ? forcesOf<2, true>(k, p, neighbours) : forcesOf<2, false>(k, p, neighbours);
+    else fw ? forcesOf<3, true>(k, p, neighbours) : forcesOf<3, false>(k, p, neighbours);
   });
 }
 
@@ -86,7 +87,7 @@ void SphEquations::computeStrainRates(ParticleSet& p, const NeighbourList& neigh
   else strainRatesOf<3>(p, neighbours);
 }
 
-template <int D, class K>
+template <int D, bool FrictionWalls, class K>
 void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList& neighbours) const {
   using MatD = Eigen::Matrix<double, D, D>;
   using VecD = Eigen::Matrix<double, D, 1>;
@@ -106,6 +107,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     const MatD sa = p.stress[a].template topLeftCorner<D, D>() / (rho_a * rho_a);
     const bool has_r_a = use_art_stress && has_r[a];
     VecD acc = VecD::Zero();
+    VecD push = VecD::Zero(), wall_normal = VecD::Zero();
     std::size_t slot = neighbours.rowStart(a);
     for (int b : neighbours.of(a)) {
       Vec3& cached = pair_gradient_[slot++];
@@ -133,10 +135,26 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
         T += std::pow(f, n_exp) *
              (p.artificial_stress[a].template topLeftCorner<D, D>() + p.artificial_stress[b].template topLeftCorner<D, D>());
       }
+      if constexpr (FrictionWalls) {
+        if (p.kind[b] == ParticleKind::FrictionWall) {
+          const VecD n = p.wall_normal[b].template head<D>();
+          const VecD normal = (p.mass[b] * T * g).dot(n) * n;
+          acc += normal;
+          push += normal;
+          wall_normal += n;
+          continue;
+        }
+      }
       acc.noalias() += p.mass[b] * T * g;
     }
     p.acceleration[a].setZero();
     p.acceleration[a].template head<D>() = acc;
+    if constexpr (FrictionWalls) {
+      p.wall_push[a].setZero();
+      p.wall_push[a].template head<D>() = push;
+      p.wall_normal[a].setZero();
+      if (wall_normal.squaredNorm() > 0.0) p.wall_normal[a].template head<D>() = wall_normal.normalized();
+    }
   });
 }
 

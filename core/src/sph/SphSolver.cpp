@@ -28,7 +28,8 @@ SphSolver::SphSolver(const SolverSettings& settings)
   model_ = makeConstitutiveModel(settings_.constitutive_model, settings_.material);
   equations_ = std::make_unique<SphEquations>(*kernel_, domain_, settings_.sph, d.spacing,
                                               settings_.material.pWaveSpeed());
-  walls_ = std::make_unique<WallBoundary>(*kernel_, domain_, wallPlanes(settings_.geometry, d));
+  walls_ = std::make_unique<WallBoundary>(*kernel_, domain_, wallPlanes(settings_.geometry, d),
+                                          std::tan(d.wall_friction_angle * M_PI / 180.0));
   neighbours_ = std::make_unique<NeighbourList>(domain_, kernel_->supportRadius(), settings_.neighbour_skin * h);
   stage_reference_ = particles_.position;
   if (settings_.loading.mode == LoadingMode::Dynamic && settings_.loading.geostatic_initial_stress) {
@@ -93,6 +94,7 @@ void SphSolver::step() {
   equations_->computeForces(particles_, *neighbours_);
   applyBodyForces();
   const double dt = timeStep();
+  walls_->applyFriction(particles_, dt);
   kick(dt);
   walls_->extrapolateVelocity(particles_, *neighbours_);
   equations_->computeStrainRates(particles_, *neighbours_);

@@ -1,6 +1,7 @@
 #include "landslide/sph/WallBoundary.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "landslide/ParallelFor.hpp"
 
@@ -60,12 +61,28 @@ void WallBoundary::extrapolateVelocity(ParticleSet& p, const NeighbourList& neig
   } acc{p};
   forEachWall(p, neighbours, acc, [&](std::size_t w, const Vec3& sumVel, double sumW) {
     const Vec3 v = sumW > 0.0 ? Vec3(sumVel / sumW) : Vec3::Zero();
-    if (p.kind[w] == ParticleKind::RollerWall) {
+    if (p.kind[w] != ParticleKind::FixedWall) {
       const Vec3& n = p.wall_normal[w];
       p.velocity[w] = v - 2.0 * v.dot(n) * n;
     } else {
       p.velocity[w] = -v;
     }
+  });
+}
+
+void WallBoundary::applyFriction(ParticleSet& p, double dt) const {
+  if (!p.hasFrictionWalls()) return;
+  parallelFor(0, p.soilCount(), [&](std::size_t a) {
+    // The outward normal of the walls around (at a corner, of both together) and their push along it;
+    // a wall that pulls has no friction.
+    const Vec3& n = p.wall_normal[a];
+    const double N = -p.wall_push[a].dot(n);
+    if (N <= 0.0) return;
+    Vec3 v = p.velocity[a] + dt * p.acceleration[a];
+    v -= v.dot(n) * n;  // the sliding velocity the step would give
+    const double s = v.norm();
+    if (s <= 0.0) return;
+    p.acceleration[a] -= std::min(friction_ * N, s / dt) / s * v;
   });
 }
 

@@ -32,6 +32,7 @@ struct Discretisation {
   ParticleKind base_wall = ParticleKind::FixedWall;  // no slip; RollerWall: free slip along the base
   ParticleKind end_walls = ParticleKind::RollerWall; // FixedWall: no-slip ends (a tank's walls)
   double wall_height = 0.0;  // end walls' height above the base; 0: the surface at each end + 2 spacings
+  double wall_friction_angle = 0.0;  // deg, of FrictionWall walls (Coulomb mu = tan of it)
 };
 
 // The planes the wall particles line: the soil stays right of `left`, left of `right` and above

@@ -17,7 +17,12 @@ class ParticleSet {
   std::vector<Vec3> initial_position;
   std::vector<Vec3> velocity;
   std::vector<Vec3> acceleration;
-  std::vector<Vec3> wall_normal;  // outward normal of a roller wall (zero elsewhere)
+  // Outward normal of a roller or friction wall particle; of a soil particle, the mean outward normal of
+  // the friction walls around it (from computeForces; zero elsewhere).
+  std::vector<Vec3> wall_normal;
+  // Of a soil particle: the normal push (acceleration) of the friction walls around it, which their
+  // Coulomb friction is proportional to; from computeForces, zero without friction walls.
+  std::vector<Vec3> wall_push;
   std::vector<double> mass;
   std::vector<double> density;
   std::vector<double> density_rate;
@@ -31,6 +36,7 @@ class ParticleSet {
   std::size_t size() const { return position.size(); }
   std::size_t soilCount() const { return soil_count_; }
   std::size_t boundaryCount() const { return size() - soil_count_; }
+  bool hasFrictionWalls() const { return has_friction_walls_; }
 
   // Appends one particle with zero velocity and stress. Soil must be added before any boundary.
   void add(ParticleKind k, const Vec3& x, double m, double rho, const Vec3& normal = Vec3::Zero());
@@ -40,6 +46,7 @@ class ParticleSet {
 
  private:
   std::size_t soil_count_ = 0;
+  bool has_friction_walls_ = false;
 };
 
 }  // namespace landslide

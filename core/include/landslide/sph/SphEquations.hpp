@@ -25,7 +25,9 @@ class SphEquations {
 
   // R_a from the tensile principal stresses of every particle (soil and boundary).
   void computeArtificialStress(ParticleSet& p) const;
-  // Internal-force part of the acceleration of soil particles (eq. 2).
+  // Internal-force part of the acceleration of soil particles (eq. 2). Of a friction wall's pair force
+  // only the normal part acts (its Coulomb friction is WallBoundary::applyFriction's); that normal part
+  // is also summed into wall_push, and the walls' mean normal set as the particle's wall_normal.
   void computeForces(ParticleSet& p, const NeighbourList& neighbours) const;
   // density_rate (eq. 1) and velocity_gradient of soil particles, from the current velocities. It must
   // follow computeForces on the same positions and neighbour list (the step's order: kick, then strain
@@ -33,7 +35,7 @@ class SphEquations {
   void computeStrainRates(ParticleSet& p, const NeighbourList& neighbours) const;
 
  private:
-  template <int D, class K>
+  template <int D, bool FrictionWalls, class K>
   void forcesOf(const K& kernel, ParticleSet& p, const NeighbourList& neighbours) const;
   template <int D>
   void strainRatesOf(ParticleSet& p, const NeighbourList& neighbours) const;
