@@ -1,4 +1,5 @@
 add_executable(unit_tests
+  BroadPhaseTest.cpp
   ContactCalibrationTest.cpp
   CgalAgreementTest.cpp
   CouplingTest.cpp

@@ -64,7 +64,9 @@ void BroadPhase::candidatePairs(const DemParticles& p, const Domain& domain,
     for (std::size_t i = 0; i < n; ++i) cell_items_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
   per_particle_.resize(n);
-  const long zr = nz >= 3 ? 1 : 0;
+  // Periodic with one cell across the period: that cell is every neighbour. Otherwise the cells on both
+  // sides in z (a non-periodic slice two cells thick has neighbours in the other one).
+  const long zr = domain.periodic_z && nz < 3 ? 0 : 1;
   parallelFor(0, n, [&](std::size_t i) {
     auto& out = per_particle_[i];
     out.clear();
