@@ -105,6 +105,8 @@ DemSetupSettings demSetupSettingsFrom(const Scene& s, const std::filesystem::pat
   out.column_height = s.number("column.height");
   out.floor_length = s.number("column.floor_length");
   out.slice_thickness = s.number("dem.slice_thickness");
+  out.side_walls = str("dem.slice_sides") == "walls";
+  out.side_wall_friction = s.number("contact.side_wall_friction");
   out.incline_angle_deg = s.number("incline.angle");
   out.incline_length = s.number("incline.length");
   out.settle_time = s.number("dem.settle_time");
@@ -143,7 +145,7 @@ DemSetupSettings demSetupSettingsFrom(const Scene& s, const std::filesystem::pat
   if (out.setup == "incline") {
     st.periodic_z = false;
   } else {
-    st.periodic_z = true;
+    st.periodic_z = !out.side_walls;
     st.width = out.slice_thickness;
     const double L = out.setup == "packing" ? out.column_width : out.floor_length;
     st.box_lower = Vec3(-0.5 * L, -0.5 * out.column_height, -1e30);

@@ -201,6 +201,11 @@ DemSolver buildSolver(const DemSetupSettings& ds) {
     }
     if (ds.setup == "column_collapse" || ds.setup == "repose")
       solver.addPlane({"end", Vec3(ds.floor_length, 0, 0), -Vec3::UnitX(), true});
+    if (ds.side_walls) {  // a channel's sides, with their own friction
+      const dem::WallInteraction side{ds.side_wall_friction, ds.settings.wall_rolling_friction};
+      solver.addPlane({"side_front", Vec3::Zero(), Vec3::UnitZ(), true, side});
+      solver.addPlane({"side_back", Vec3(0, 0, W), -Vec3::UnitZ(), true, side});
+    }
   }
   if (!ds.mesh.empty()) solver.addMesh({"mesh", readMeshFile(ds.mesh), true});
   return solver;

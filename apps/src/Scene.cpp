@@ -172,6 +172,8 @@ std::optional<SceneValue> convert(const KeySpec& k, const Located& at, std::vect
 constexpr std::pair<const char*, const char*> kDerivedDefaults[] = {
     {"material.dilatancy_angle", "material.friction_angle"},
     {"geometry.wall_friction_angle", "material.friction_angle"},
+    {"contact.side_wall_friction", "contact.wall_friction"},
+    {"contact.slip_surface_friction", "contact.wall_friction"},
 };
 bool derivedDefault(const std::string& key) {
   for (const auto& d : kDerivedDefaults)

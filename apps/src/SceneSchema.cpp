@@ -172,6 +172,9 @@ std::vector<KeySpec> buildKeys() {
                      "quasi-statically into a heap)"));
   k.push_back(positive("dem.slice_thickness", "0.04", "m",
                        "thickness of the quasi-2D slice, periodic in z; at least twice the largest particle"));
+  k.push_back(choice("dem.slice_sides", "periodic", {"periodic", "walls"},
+                     "column_collapse and repose: the slice's two sides periodic, or walls (a channel, as in the "
+                     "experiments) with contact.side_wall_friction"));
   k.push_back(number("dem.time_step_fraction", "0.1", 0.0, 0.3, "",
                      "time step as a fraction of the shortest collision time", false, true));
   k.push_back(number("dem.max_overlap_ratio", "0.25", 0.0, 1.0, "",
@@ -207,6 +210,11 @@ std::vector<KeySpec> buildKeys() {
   k.push_back(choice("contact.rolling", "none", {"none", "elastic_plastic"}, "rolling-resistance law"));
   k.push_back(number("contact.friction", "0.5", 0.0, 10.0, "", "particle-particle sliding friction mu"));
   k.push_back(number("contact.wall_friction", "0.5", 0.0, 10.0, "", "particle-wall sliding friction"));
+  k.push_back(number("contact.side_wall_friction", "~", 0.0, 10.0, "",
+                     "dem.slice_sides walls: the channel sides' sliding friction; default: contact.wall_friction"));
+  k.push_back(number("contact.slip_surface_friction", "~", 0.0, 10.0, "",
+                     "the landslide run-out: sliding friction of the grains on the failed slip surface (the ground "
+                     "beyond it has contact.wall_friction); default: contact.wall_friction"));
   k.push_back(number("contact.rolling_friction", "0.0", 0.0, 1.0, "",
                      "rolling-resistance coefficient mu_r (particles and walls)"));
   k.push_back(number("contact.restitution", "0.5", 0.0, 1.0, "", "normal coefficient of restitution e", false, true));

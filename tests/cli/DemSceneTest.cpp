@@ -133,6 +133,35 @@ TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
   EXPECT_LT(ymin, 0.0055 * 1.1);
 }
 
+// A channel instead of a periodic slice (dem.slice_sides: walls): side walls with their own friction, as
+// in the laboratory. The grains stay between the walls (within the overlap bound) and the side walls'
+// friction defaults to the grain-wall one. Before the broad phase searched both z cells of a slice two
+// cells thick, such a column broke down while settling.
+TEST(DemScene, ChannelSideWallsHoldTheGrainsBetweenThem) {
+  const fs::path dir = freshScratch("dem_channel");
+  const fs::path out = dir / "run";
+  const auto r = runLandslide("run " + kScenes + "dem_column_collapse.yaml --out " + out.string() +
+                                  " --set column.height=0.05 --set output.interval=1 --set dem.slice_sides=walls",
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(readAll(out / "summary.json"));
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_NEAR(s["scene"]["contact"]["side_wall_friction"].get<double>(), s["scene"]["contact"]["wall_friction"].get<double>(), 1e-12);
+  EXPECT_GT(s["runout"]["normalised"].get<double>(), 0.0);
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(lastVtu(out / "dem").c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  ASSERT_EQ(g->GetNumberOfPoints(), s["particles"]["count"].get<long>());
+  auto* d = g->GetPointData()->GetArray("equivalent_diameter");
+  const double W = 0.04;
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) {
+    const double z = g->GetPoint(i)[2], r = 0.5 * d->GetTuple1(i);
+    EXPECT_GT(z - r, -0.25 * r) << "grain " << i << " through the front side wall";
+    EXPECT_LT(z + r, W + 0.25 * r) << "grain " << i << " through the back side wall";
+  }
+}
+
 // A column whose deposit is stopped by the end wall says so: its run-out is only a lower bound.
 TEST(DemScene, DepositStoppedByTheEndWallIsFlaggedAndWarned) {
   const fs::path dir = freshScratch("dem_end_wall");

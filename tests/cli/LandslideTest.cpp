@@ -93,6 +93,19 @@ TEST(Landslide, CoarseGrainsFailRunOutConserveMassAndCompare) {
     EXPECT_EQ(runLandslide("compare " + (scratch / "rough").string() + " " + (scratch / "nothing").string(),
                            scratch).status, 2);
   }
+  {
+    SCOPED_TRACE("ARougherFailedSlipPlaneHoldsMoreOfTheMassOnIt");
+    // The grains' friction on the slip plane alone (the ground beyond it and the grains keep theirs):
+    // measured 0.46 of the mass left on the slip plane at 0.2 (the default, = contact.wall_friction),
+    // 0.78 at 0.6.
+    ASSERT_EQ(runLandslide(kScene + " --out " + (scratch / "rough_slip").string() + kCoarse +
+                               " --set contact.slip_surface_friction=0.6 --quiet",
+                           scratch).status, 0);
+    const auto base = summaryOf(scratch / "run"), rough = summaryOf(scratch / "rough_slip");
+    EXPECT_NEAR(rough["scene"]["contact"]["wall_friction"].get<double>(), 0.2, 1e-12);
+    EXPECT_GT(rough["deposit"]["fraction_on_slip_plane"].get<double>(),
+              base["deposit"]["fraction_on_slip_plane"].get<double>() + 0.1);
+  }
   fs::remove_all(scratch);
 }
 

@@ -204,6 +204,47 @@ TEST(DemContactLaw, RollingResistanceDeceleratesARollingSphereAtFiveSeventhsMuRG
   std::printf("rolling resistance: a = %.4f m/s^2 (5/7 mu_r g = %.4f)\n", a, 5.0 / 7.0 * 0.1 * 9.81);
 }
 
+// A sphere launched sliding without spin on a floor of friction mu slides until its spin catches up,
+// t = 2 v0 / (7 mu g), then rolls at 5/7 v0 (a solid sphere). The floor's friction is its own (a wall
+// interaction); the settings' wall_friction is 0, so a sphere that saw it would slide on at v0.
+TEST(DemContactLaw, WallsOwnFrictionMakesASlidingSphereRollAtFiveSeventhsWhereItActs) {
+  DemSettings s = baseSettings("linear", 0.5);
+  s.gravity = Vec3(0, -9.81, 0);
+  s.time_step_fraction = 0.05;
+  const double mu = 0.3, v0 = 0.5, t_roll = 2.0 * v0 / (7.0 * mu * 9.81);  // 0.0485 s
+  const double m = kDensity * 4.0 / 3.0 * M_PI * std::pow(kRadius, 3);
+  auto launched = [&](double x) {
+    DemParticles p;
+    p.add(SuperQuadric::sphere(kRadius), kDensity, Vec3(x, kRadius - m * 9.81 / s.contact.normal_stiffness, 0));
+    p.velocity[0] = Vec3(v0, 0, 0);
+    return p;
+  };
+  // A plane with its own friction.
+  DemSolver plane(s, launched(0.0));
+  plane.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true, WallInteraction{mu, 0.0}});
+  while (plane.time() < 3.0 * t_roll) plane.step();
+  EXPECT_NEAR(plane.particles().velocity[0].x() / v0, 5.0 / 7.0, 0.01);
+  // One mesh floor, frictionless for x < 0 and of friction mu beyond: the sphere starts at x = -0.1 m,
+  // slides at v0 without spin to x = 0 (0.2 s), then rolls.
+  std::vector<Triangle> tris;
+  for (double x0 : {-1.0, 0.0}) {
+    const double x1 = x0 + 1.0;
+    tris.push_back({Vec3(x0, 0, -1), Vec3(x0, 0, 1), Vec3(x1, 0, 1)});
+    tris.push_back({Vec3(x0, 0, -1), Vec3(x1, 0, 1), Vec3(x1, 0, -1)});
+  }
+  MeshWall floor{"floor", TriangleMesh(tris), true};
+  floor.triangle_interaction = {{0.0, 0.0}, {0.0, 0.0}, {mu, 0.0}, {mu, 0.0}};
+  DemSolver mesh(s, launched(-0.1));
+  mesh.addMesh(std::move(floor));
+  while (mesh.time() < 0.15) mesh.step();
+  EXPECT_NEAR(mesh.particles().velocity[0].x() / v0, 1.0, 1e-3);
+  EXPECT_LT(mesh.particles().angular_velocity[0].norm() * kRadius / v0, 1e-3);
+  while (mesh.time() < 0.2 + 3.0 * t_roll) mesh.step();
+  EXPECT_NEAR(mesh.particles().velocity[0].x() / v0, 5.0 / 7.0, 0.01);
+  std::printf("own wall friction: plane %.4f, mesh %.4f of v0 (5/7 = %.4f)\n", plane.particles().velocity[0].x() / v0,
+              mesh.particles().velocity[0].x() / v0, 5.0 / 7.0);
+}
+
 namespace {
 // Closes the grains in a box of side L (six frictionless planes) and steps `steps` times: the largest
 // relative change of kinetic (translation and rotation) plus elastic energy, sampled every 100 steps.

@@ -107,7 +107,16 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
   // Built on the grains it starts from (the time step comes from their masses, which a run keeps).
   dem::DemSolver solver(st, resume ? dem::particlesOf(resume->dem) : t.fill.grains);
   const double W = t.slice_thickness;
-  solver.addMesh({"slip_plane_and_ground", coupling::extrudeRing(prof, false, -W, 2.0 * W), true});
+  // One mesh for the slip plane and the ground (its edge contacts counted once across the lower exit),
+  // each part with its grain-wall friction: the failed slip plane's differs from the intact ground's.
+  dem::MeshWall ground{"slip_plane_and_ground", coupling::extrudeRing(prof, false, -W, 2.0 * W), true};
+  const dem::WallInteraction on_slip{scene.number("contact.slip_surface_friction"), st.wall_rolling_friction},
+      on_ground{st.wall_friction, st.wall_rolling_friction};
+  for (const dem::Triangle& tri : ground.mesh.triangles()) {
+    const double x = (tri.v0.x() + tri.v1.x() + tri.v2.x()) / 3.0;
+    ground.triangle_interaction.push_back(x > t.ground.upper_exit_x && x < t.ground.lower_exit_x ? on_slip : on_ground);
+  }
+  solver.addMesh(std::move(ground));
   solver.addPlane({"back", Vec3(prof.front().x, 0, 0), Vec3::UnitX(), true});
   solver.addPlane({"end", Vec3(prof.back().x, 0, 0), -Vec3::UnitX(), true});
   if (resume) solver.restore(resume->dem);

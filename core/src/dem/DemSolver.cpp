@@ -26,6 +26,7 @@ struct WallHit {
   double plane_offset;
   Vec3 shift = Vec3::Zero();     // a moving mesh: geometry is in the mesh's own frame, shifted by this
   Vec3 velocity = Vec3::Zero();  // the wall's velocity
+  const WallInteraction* interaction = nullptr;  // the wall's own coefficients; null: DemSettings'
 };
 }  // namespace
 
@@ -78,6 +79,10 @@ std::size_t DemSolver::addMesh(MeshWall wall) {
   if (wall.mesh.triangles().size() >= (std::size_t(1) << 24))
     throw std::invalid_argument("DEM mesh wall '" + wall.name + "' has " + std::to_string(wall.mesh.triangles().size()) +
                                 " triangles; at most 16,777,215 are allowed");
+  if (!wall.triangle_interaction.empty() && wall.triangle_interaction.size() != wall.mesh.triangles().size())
+    throw std::invalid_argument("DEM mesh wall '" + wall.name + "' has " +
+                                std::to_string(wall.triangle_interaction.size()) + " triangle interactions for " +
+                                std::to_string(wall.mesh.triangles().size()) + " triangles");
   meshes_.push_back(std::move(wall));
   forces_valid_ = false;
   return meshes_.size() - 1;
@@ -279,7 +284,8 @@ void DemSolver::wallForces() {
       if (!planes_[w].active) continue;
       if ((p.position[i] - planes_[w].point).dot(planes_[w].normal) > reach) continue;
       if (auto g = planeContact(a, planes_[w].point, planes_[w].normal))
-        hits.push_back({wallKey(i, w, 0), *g, true, planes_[w].normal, planes_[w].normal.dot(planes_[w].point)});
+        hits.push_back({wallKey(i, w, 0), *g, true, planes_[w].normal, planes_[w].normal.dot(planes_[w].point),
+                        Vec3::Zero(), Vec3::Zero(), planes_[w].interaction ? &*planes_[w].interaction : nullptr});
     }
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
       if (!meshes_[m].active) continue;
@@ -293,8 +299,11 @@ void DemSolver::wallForces() {
         const Triangle& tri = mw.mesh.triangles()[t];
         const auto c = triangleContact(local, tri);
         if (!c) continue;
+        const WallInteraction* own = !mw.triangle_interaction.empty() ? &mw.triangle_interaction[t]
+                                     : mw.interaction                 ? &*mw.interaction
+                                                                      : nullptr;
         WallHit h{wallKey(i, planes_.size() + m, t), c->geometry, c->face, tri.normal, tri.normal.dot(tri.v0),
-                  mw.offset, mw.velocity};
+                  mw.offset, mw.velocity, own};
         if (!c->face) {
           edges.push_back(h);
           continue;
@@ -349,8 +358,10 @@ void DemSolver::wallForces() {
       BodyMotion wall_at = wall;
       wall_at.centre = geometry.point;
       wall_at.velocity = h.velocity;
+      PairProperties pair = props;
+      if (h.interaction) pair.friction = h.interaction->friction, pair.rolling_friction = h.interaction->rolling_friction;
       const ContactResult r = model_.evaluate(geometry, {p.position[i], p.velocity[i], p.angular_velocity[i]},
-                                              wall_at, props, dt_, history);
+                                              wall_at, pair, dt_, history);
       o.force += r.force_on_a;
       o.torque += r.torque_on_a;
       o.records.push_back({h.key, history});
