@@ -61,13 +61,15 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
     std::size_t detached;
   };
   auto extent = [&](const std::vector<Vec3>& x) {
-    std::vector<std::pair<double, double>> spans(p.soilCount());
+    std::vector<coupling::FrontBody> bodies(p.soilCount());
     double top = base;
     for (std::size_t a = 0; a < p.soilCount(); ++a) {
-      spans[a] = {x[a].x() - 0.5 * dx, x[a].x() + 0.5 * dx};
+      bodies[a] = {x[a].x() - 0.5 * dx, x[a].x() + 0.5 * dx, p.mass[a] / st.material.density};
       top = std::max(top, x[a].y() + 0.5 * dx);
     }
-    const coupling::DepositFront f = coupling::depositFront(std::move(spans), 2.0 * dx);
+    // Masses are per metre in plane strain, per slice in 3D.
+    const double slice = solver.domain().dimension == 3 ? solver.domain().width : 1.0;
+    const coupling::DepositFront f = coupling::depositFront(std::move(bodies), dx, slice);
     return Extent{f.x - x0, top - base, f.detached};
   };
   const Extent start = extent(p.initial_position), now = extent(p.position);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "landslide/coupling/DepositMeasures.hpp"
 #include "landslide/coupling/GrainFill.hpp"
 #include "landslide/coupling/HeapMeasures.hpp"
 #include "landslide/coupling/MobilisedRegion.hpp"
@@ -155,4 +156,32 @@ TEST(ColumnCollapseLaws, LubeAndLajeunesseAsQuoted) {
   EXPECT_NEAR(*lajeunesseRunout(1.0), 1.2, 1e-12);
   EXPECT_FALSE(lajeunesseRunout(2.0).has_value());  // transitional
   EXPECT_NEAR(*lajeunesseRunout(3.0), 1.9 * std::pow(3.0, 2.0 / 3.0), 1e-12);
+}
+
+// The deposit front by the solid thickness of bins two sizes wide: a layer three grains thick from
+// x = 0 to 1 m with a sparse tail of single grains every 1.5 d beyond it ends at the layer's end, in a
+// slice 4 grains thick as in one 20 grains thick (five times the grains a bin, in the tail too); the rule
+// on the gaps along x it replaces took that tail (gaps of half a grain) for deposit. A sheet one SPH
+// particle thick counts.
+TEST(DepositFront, EndsWhereTheDepositThinsBelowAQuarterGrainWhateverTheSliceThickness) {
+  const double d = 0.01, v = M_PI / 6.0 * d * d * d;
+  auto deposit = [&](int across) {
+    const double slice = across * d;
+    std::vector<coupling::FrontBody> b;
+    for (double x = 0.5 * d; x < 1.0; x += d)
+      for (int layer = 0; layer < 3; ++layer)
+        for (int k = 0; k < across; ++k) b.push_back({x - 0.5 * d, x + 0.5 * d, v});
+    for (double x = 1.0 + d; x < 1.5; x += 1.5 * d)
+      for (int k = 0; k < across; k += 4) b.push_back({x - 0.5 * d, x + 0.5 * d, v});  // one grain a 4 d of width
+    return coupling::depositFront(b, d, slice);
+  };
+  const coupling::DepositFront thin = deposit(4), thick = deposit(20);
+  EXPECT_NEAR(thin.x, 1.0, 2.0 * d);
+  EXPECT_NEAR(thick.x, 1.0, 2.0 * d);
+  EXPECT_GT(thick.detached, 100u);
+  // An SPH sheet one particle (dx) thick in plane strain (volume dx^2 per metre) is deposit.
+  const double dx = 0.005;
+  std::vector<coupling::FrontBody> sheet;
+  for (double x = 0.5 * dx; x < 0.3; x += dx) sheet.push_back({x - 0.5 * dx, x + 0.5 * dx, dx * dx});
+  EXPECT_NEAR(coupling::depositFront(sheet, dx, 1.0).x, 0.3, dx);
 }

@@ -184,7 +184,7 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
     k.pair_contact_steps += double(s.diagnostics().pair_contacts);
     k.narrow_iterations += double(s.diagnostics().narrow_phase_iterations);
     if (s.time() + 1e-12 >= k.next_history) {
-      const double fx = coupling::depositFront(s.particles(), 2.0 * d_mean).x;
+      const double fx = coupling::depositFront(s.particles(), d_mean, W).x;
       const double v = meanSpeed(s.particles());
       const double vf = frontSpeed(s.particles());
       k.front_speed_max = std::max(k.front_speed_max, vf);

@@ -17,7 +17,7 @@ PhaseRecord SphDepositPhase::run(RunContext& c) {
   bodies.reserve(t.slip.mobilised.size());
   for (const std::size_t i : t.slip.mobilised) {
     const Vec3& x = p.position[i];
-    bodies.push_back({x.x(), x.x() - 0.5 * dx, x.x() + 0.5 * dx, x.y() + 0.5 * dx, p.mass[i]});
+    bodies.push_back({x.x(), x.x() - 0.5 * dx, x.x() + 0.5 * dx, x.y() + 0.5 * dx, p.mass[i], p.mass[i] / p.density[i]});
   }
   // Bins of two spacings: the profile's top is the highest particle's, as a grain's is for the DEM.
   const coupling::DepositMeasures m =

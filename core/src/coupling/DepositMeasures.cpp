@@ -34,29 +34,39 @@ double frontMaterialSpeed(const std::vector<Vec3>& position, const std::vector<V
   return m > 0 ? mv / m : 0.0;
 }
 
-DepositFront depositFront(const dem::DemParticles& p, double gap) {
-  std::vector<std::pair<double, double>> spans(p.size());
+DepositFront depositFront(const dem::DemParticles& p, double size, double slice) {
+  std::vector<FrontBody> bodies(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double front = frontOf(p, i);
-    spans[i] = {2.0 * p.position[i].x() - front, front};
+    bodies[i] = {2.0 * p.position[i].x() - front, front, p.shape[i].volume()};
   }
-  return depositFront(std::move(spans), gap);
+  return depositFront(std::move(bodies), size, slice);
 }
 
-DepositFront depositFront(std::vector<std::pair<double, double>> spans, double gap) {
-  // By centre, so that the order (and the result) is the one the grains' positions give.
-  std::sort(spans.begin(), spans.end(),
-            [](const auto& a, const auto& b) { return a.first + a.second < b.first + b.second; });
+DepositFront depositFront(std::vector<FrontBody> bodies, double size, double slice) {
+  // By centre, so that the order (and the result) is the one the bodies' positions give.
+  const auto centre = [](const FrontBody& b) { return 0.5 * (b.back + b.front); };
+  std::sort(bodies.begin(), bodies.end(), [&](const auto& a, const auto& b) { return centre(a) < centre(b); });
   DepositFront f;
-  if (spans.empty()) return f;
+  if (bodies.empty()) return f;
   // From the median body forward: bodies left behind upslope do not cut the mass short.
-  std::size_t k = spans.size() / 2;
-  f.x = spans[k].second;
-  for (++k; k < spans.size(); ++k) {
-    if (spans[k].first > f.x + gap) break;
-    f.x = std::max(f.x, spans[k].second);
+  const std::size_t n = bodies.size(), median = n / 2;
+  // Bins two sizes wide, so that a lattice (an SPH column at the start) never leaves one empty.
+  const double bin_width = 2.0 * size;
+  const double x0 = centre(bodies[median]), least = 0.25 * size * bin_width * slice;  // volume a bin at least
+  std::size_t k = median, kept = median;
+  double front = bodies[median].front;
+  for (long bin = 0; k < n; ++bin) {
+    double volume = 0.0, bin_front = front;
+    std::size_t next = k;
+    for (; next < n && centre(bodies[next]) < x0 + (bin + 1) * bin_width; ++next)
+      volume += bodies[next].volume, bin_front = std::max(bin_front, bodies[next].front);
+    if (volume < least) break;
+    front = bin_front;
+    kept = k = next;
   }
-  f.detached = spans.size() - k;
+  f.x = front;
+  f.detached = n - kept;
   return f;
 }
 
@@ -65,7 +75,7 @@ DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& g
   std::vector<DepositBody> bodies(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double front = frontOf(p, i);
-    bodies[i] = {p.position[i].x(), 2.0 * p.position[i].x() - front, front, topOf(p, i), p.mass[i]};
+    bodies[i] = {p.position[i].x(), 2.0 * p.position[i].x() - front, front, topOf(p, i), p.mass[i], p.shape[i].volume()};
   }
   return measureDeposit(bodies, ground, crown, slice, bin);
 }
@@ -73,9 +83,9 @@ DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& g
 DepositMeasures measureDeposit(const std::vector<DepositBody>& bodies, const RunoutGround& ground,
                                const Point2& crown, double slice, double bin) {
   DepositMeasures m;
-  std::vector<std::pair<double, double>> spans(bodies.size());
-  for (std::size_t i = 0; i < bodies.size(); ++i) spans[i] = {bodies[i].back, bodies[i].front};
-  const DepositFront f = depositFront(std::move(spans), 2.0 * bin);
+  std::vector<FrontBody> front_bodies(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) front_bodies[i] = {bodies[i].back, bodies[i].front, bodies[i].volume};
+  const DepositFront f = depositFront(std::move(front_bodies), 0.5 * bin, slice);
   m.front_x = f.x;
   m.detached = f.detached;
   m.runout_distance = f.x - ground.lower_exit_x;

@@ -11,7 +11,7 @@ namespace landslide::coupling {
 
 HeapMeasures measureHeap(const dem::DemParticles& p, double d, double slice) {
   HeapMeasures m;
-  m.front = depositFront(p, 2.0 * d).x;
+  m.front = depositFront(p, d, slice).x;
   const int bins = std::max(1, static_cast<int>(std::ceil(m.front / d)));
   std::vector<double> top(bins, 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {

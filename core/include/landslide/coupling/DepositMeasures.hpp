@@ -10,15 +10,25 @@
 
 namespace landslide::coupling {
 
-// The front: walking the grains by x from the median grain forward, the continuous mass ends at the
-// first gap wider than `gap` (grains bouncing ahead of it are counted as detached).
+// The front of the continuous mass, as the experiments see a deposit (the surface profile of Lajeunesse
+// et al. 2005, the photographs of Lube et al. 2005), not the single grains scattered ahead of it: from
+// the median body forward, in bins of two `size`s (a grain diameter, an SPH spacing) along x, the mass
+// ends before the first bin whose solid thickness (the bodies' volume over the bin's area) is under a
+// quarter of `size`. A monolayer of spheres packed flat is 0.6 d thick: a bin under 0.25 d is
+// less than half covered. By volume, the rule does not depend on the slice's thickness, as a rule on the
+// gaps between grains along x did (a thicker slice has more grains a bin, and its sparse tail closed up
+// into "continuous" mass: a = 1 ran out 2.15, 2.6 and 3.6 L0 in slices 4, 10 and 20 grains thick).
+// Bodies beyond the front are counted as detached.
 struct DepositFront {
   double x = 0.0;
   std::size_t detached = 0;
 };
-DepositFront depositFront(const dem::DemParticles& p, double gap);
-// The same rule on bodies given by their x extents [back, front] (SPH particles: centre -+ dx/2).
-DepositFront depositFront(std::vector<std::pair<double, double>> spans, double gap);
+struct FrontBody {
+  double back = 0.0, front = 0.0;  // x extent
+  double volume = 0.0;             // solid volume (m^3; SPH in plane strain: per `slice` of 1 m)
+};
+DepositFront depositFront(std::vector<FrontBody> bodies, double size, double slice);
+DepositFront depositFront(const dem::DemParticles& p, double size, double slice);
 
 struct DepositProfile {
   double x0 = 0.0, bin = 1.0;
@@ -37,13 +47,13 @@ struct DepositMeasures {
 };
 
 // `crown` is the upper end of the slip surface (the top of the failed mass), `slice` the DEM slice
-// thickness, `bin` the profile's bin width (about a grain).
+// thickness, `bin` the profile's bin width (two grains); the front's bins are half of it.
 DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& ground, const Point2& crown,
                                double slice, double bin);
 // The same on any bodies (SPH particles: x -+ dx/2, top y + dx/2), so a continuum run-out is measured
 // as the grains' is.
 struct DepositBody {
-  double x = 0.0, back = 0.0, front = 0.0, top = 0.0, mass = 0.0;
+  double x = 0.0, back = 0.0, front = 0.0, top = 0.0, mass = 0.0, volume = 0.0;
 };
 DepositMeasures measureDeposit(const std::vector<DepositBody>& bodies, const RunoutGround& ground,
                                const Point2& crown, double slice, double bin);
