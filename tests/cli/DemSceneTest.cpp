@@ -67,13 +67,18 @@ void writeInclineStl(const fs::path& path, double theta_deg) {
 }
 }  // namespace
 
+namespace {
+// The column-collapse scene run into `out` with the --set options `sets`.
+CommandResult runColumn(const fs::path& dir, const fs::path& out, const std::string& sets) {
+  return runLandslide("run " + kScenes + "dem_column_collapse.yaml --out " + out.string() + " " + sets, dir);
+}
+}  // namespace
+
 TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
   const fs::path dir = freshScratch("dem_column");
   const fs::path out = dir / "run";
   // Aspect ratio 0.5 (L0 = 0.1 m, H0 = 0.05 m), about 190 spheres.
-  const auto r = runLandslide("run " + kScenes + "dem_column_collapse.yaml --out " + out.string() +
-                                  " --set column.height=0.05 --set output.interval=0.2",
-                              dir);
+  const auto r = runColumn(dir, out, "--set column.height=0.05 --set output.interval=0.2");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("dem.pvd"), std::string::npos);
   const auto s = nlohmann::json::parse(readAll(out / "summary.json"));
@@ -140,9 +145,7 @@ TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
 TEST(DemScene, ChannelSideWallsHoldTheGrainsBetweenThem) {
   const fs::path dir = freshScratch("dem_channel");
   const fs::path out = dir / "run";
-  const auto r = runLandslide("run " + kScenes + "dem_column_collapse.yaml --out " + out.string() +
-                                  " --set column.height=0.05 --set output.interval=1 --set dem.slice_sides=walls",
-                              dir);
+  const auto r = runColumn(dir, out, "--set column.height=0.05 --set output.interval=1 --set dem.slice_sides=walls");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto s = nlohmann::json::parse(readAll(out / "summary.json"));
   EXPECT_EQ(s["status"], "completed");
