@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "landslide/coupling/HeapMeasures.hpp"
 #include "landslide/dem/ContactCalibration.hpp"
 
 namespace landslide::app {
@@ -45,9 +46,10 @@ void appendDemProblems(const Scene& s, const std::function<std::string(const std
     need(s.number("column.height") >= 2.0 * dmax, "column.height", "holds fewer than two particles",
          "a number >= " + fmt(2.0 * dmax));
   }
-  if (setup == "column_collapse" || setup == "repose")
+  if ((setup == "column_collapse" || setup == "repose") && s.number("column.floor_length") > 0.0)
     need(s.number("column.floor_length") > 1.5 * s.number("column.width"), "column.floor_length",
-         "leaves no room to run out", "a number > 1.5 column.width (" + fmt(1.5 * s.number("column.width")) + ")");
+         "leaves no room to run out",
+         "0 (sized from the column) or a number > 1.5 column.width (" + fmt(1.5 * s.number("column.width")) + ")");
   if (!(s.number("loading.gravity") > 0.0) && setup != "packing")
     errors.push_back(where("loading.gravity") + ": loading.gravity = 0 leaves a DEM " + setup +
                      " scene without a driving force; allowed: a number in (0, 100]");
@@ -104,6 +106,13 @@ DemSetupSettings demSetupSettingsFrom(const Scene& s, const std::filesystem::pat
   out.column_width = s.number("column.width");
   out.column_height = s.number("column.height");
   out.floor_length = s.number("column.floor_length");
+  if (!(out.floor_length > 0.0)) {
+    // Sized from the column: twice the run-out of the planar law beyond the gate, and ten grains, so that a
+    // deposit that runs out as the experiments' does not reach the end wall (a fixed floor made the run-out
+    // of a tall column the floor's length).
+    const double L0 = out.column_width, a = out.column_height / L0;
+    out.floor_length = L0 * (1.0 + 2.0 * coupling::lubeRunout(a)) + 20.0 * out.particles.maxBoundingRadius();
+  }
   out.slice_thickness = s.number("dem.slice_thickness");
   out.side_walls = str("dem.slice_sides") == "walls";
   out.side_wall_friction = s.number("contact.side_wall_friction");

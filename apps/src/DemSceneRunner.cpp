@@ -351,7 +351,8 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
     summary["runout"] = {{"initial_length_m", L0},
                          {"final_length_m", f.x},
                          {"normalised", (f.x - L0) / L0},
-                         {"reached_end_wall", at_end}};
+                         {"reached_end_wall", at_end},
+                         {"floor_length_m", ds.floor_length}};
     summary["deposit"] = {{"final_height_m", coupling::highestTop(p)},
                           {"initial_height_m", progress.initial_height},
                           {"aspect_ratio", a},

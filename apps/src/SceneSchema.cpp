@@ -190,7 +190,9 @@ std::vector<KeySpec> buildKeys() {
                        "longest settling of the column or packing before the gate is lifted (or the run ends)"));
   k.push_back(positive("column.width", "0.1", "m", "initial length L0 of the column (and the packing box width)"));
   k.push_back(positive("column.height", "0.1", "m", "initial height H0 of the column after trimming its top"));
-  k.push_back(positive("column.floor_length", "0.6", "m", "length of the floor from the back wall; an end wall stands there"));
+  k.push_back(number("column.floor_length", "0", 0.0, std::nullopt, "m",
+                     "length of the floor from the back wall; an end wall stands there. 0: sized from the column, "
+                     "L0 (1 + 2 r) + ten grain diameters, r the normalised run-out of Lube et al. (2005) for a = H0/L0"));
   k.push_back(number("incline.angle", "20", 0.0, 89.0, "deg", "inclination of the plane (dem.setup: incline)", false, true));
   k.push_back(positive("incline.length", "0.5", "m", "the incline run ends once the particle travelled this far"));
   k.push_back(choice("particles.shape", "sphere", {"sphere", "superquadric"}, "particle shape"));

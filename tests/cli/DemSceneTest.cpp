@@ -165,6 +165,25 @@ TEST(DemScene, ChannelSideWallsHoldTheGrainsBetweenThem) {
   }
 }
 
+// Without column.floor_length the floor is sized from the column (twice the planar law's run-out beyond
+// the gate, plus ten grains): a tall column's deposit then ends on the floor, not at the end wall, where a
+// fixed 0.6 m floor had made the run-out of a 0.2 m column the floor's length at a = 0.75 and 1.5 alike.
+TEST(DemScene, DefaultFloorIsSizedFromTheColumnAndTheDepositEndsOnIt) {
+  const fs::path dir = freshScratch("dem_floor");
+  const fs::path out = dir / "run";
+  const double L0 = 0.0667, H0 = 0.1, a = H0 / L0;  // a = 1.5, about 240 spheres
+  const auto r = runColumn(dir, out, "--set column.floor_length=0 --set column.width=0.0667 --set output.interval=1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(readAll(out / "summary.json"));
+  const auto& ro = s["runout"];
+  // Lube et al. (2005): (L - L0)/L0 = 1.2 a; the largest grain radius 0.0055 m (d 1 cm + 10%).
+  EXPECT_NEAR(ro["floor_length_m"].get<double>(), L0 * (1.0 + 2.0 * 1.2 * a) + 20.0 * 0.0055, 1e-9);
+  EXPECT_FALSE(ro["reached_end_wall"].get<bool>());
+  EXPECT_LT(ro["final_length_m"].get<double>(), ro["floor_length_m"].get<double>() - 0.02);
+  std::printf("a = %.2f: run-out %.3f on a %.3f m floor (Lube %.3f)\n", a, ro["normalised"].get<double>(),
+              ro["floor_length_m"].get<double>(), 1.2 * a);
+}
+
 // A column whose deposit is stopped by the end wall says so: its run-out is only a lower bound.
 TEST(DemScene, DepositStoppedByTheEndWallIsFlaggedAndWarned) {
   const fs::path dir = freshScratch("dem_end_wall");
