@@ -252,13 +252,14 @@ Scene Scene::parse(const std::string& yaml_text, const std::string& origin,
   }
   if (!errors.empty()) throw SceneError(errors);
 
-  // Derived defaults, in the schema's order: beta = alpha as in the paper; a friction wall as rough as
-  // the soil (it fails in the soil next to it).
+  // Derived defaults (kDerivedDefaults), each inserted where the schema orders it: beta = alpha as in the
+  // paper; an SPH friction wall as rough as the soil (it fails in the soil next to it); a DEM channel's
+  // sides and the failed slip plane as the other walls.
+  const auto& keys = sceneKeys();
   for (const auto& [key, from] : kDerivedDefaults) {
     bool have = false;
     for (auto& [p, v] : scene.values_) have |= p == key;
     if (have) continue;
-    const auto& keys = sceneKeys();
     auto spec = std::find_if(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.path == key; });
     auto pos = scene.values_.end();
     for (++spec; spec != keys.end() && pos == scene.values_.end(); ++spec)

@@ -12,12 +12,14 @@ PhaseRecord SphDepositPhase::run(RunContext& c) {
   const ParticleSet& p = *c.sph->runout_particles;
   const double dx = c.sph->spacing;
   // The soil that was above the slip surface at the decision; SPH masses are per metre in plane strain,
-  // as the transition's slice of 1 m takes them.
+  // as the transition's slice of 1 m takes them. Volumes at the reference density, as the SPH column's
+  // front takes them (SceneRunner).
+  const double rho0 = c.scene.number("material.density");
   std::vector<coupling::DepositBody> bodies;
   bodies.reserve(t.slip.mobilised.size());
   for (const std::size_t i : t.slip.mobilised) {
     const Vec3& x = p.position[i];
-    bodies.push_back({x.x(), x.x() - 0.5 * dx, x.x() + 0.5 * dx, x.y() + 0.5 * dx, p.mass[i], p.mass[i] / p.density[i]});
+    bodies.push_back({x.x(), x.x() - 0.5 * dx, x.x() + 0.5 * dx, x.y() + 0.5 * dx, p.mass[i], p.mass[i] / rho0});
   }
   // Bins of two spacings: the profile's top is the highest particle's, as a grain's is for the DEM.
   const coupling::DepositMeasures m =

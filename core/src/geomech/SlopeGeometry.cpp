@@ -81,20 +81,20 @@ void forEachSite(const SlopeGeometry& g, const Discretisation& d, int dimension,
   for (int k = 0; k < nz; ++k) {
     const double z = dimension == 3 ? (k + 0.5) * dx : 0.0;
     // Walls that let the soil slide along them carry their outward normal.
-    const bool roller_base = d.base_wall != ParticleKind::FixedWall;
+    const bool base_slides = d.base_wall != ParticleKind::FixedWall;
     for (int j = 1; j <= nl; ++j)
       for (int i = -nl; i < nx + nl; ++i)
         emit(d.base_wall, Vec3(x0 + (i + 0.5) * dx, g.base - (j - 0.5) * dx, z),
-             roller_base ? Vec3(0, -1, 0) : Vec3::Zero());
+             base_slides ? Vec3(0, -1, 0) : Vec3::Zero());
     const double top_left = planes.left_top, top_right = planes.right_top;
-    const bool roller_ends = d.end_walls != ParticleKind::FixedWall;
+    const bool ends_slide = d.end_walls != ParticleKind::FixedWall;
     for (int i = 1; i <= nl; ++i) {
       for (int j = 0; g.base + (j + 0.5) * dx < top_left; ++j)
         emit(d.end_walls, Vec3(x0 - (i - 0.5) * dx, g.base + (j + 0.5) * dx, z),
-             roller_ends ? Vec3(-1, 0, 0) : Vec3::Zero());
+             ends_slide ? Vec3(-1, 0, 0) : Vec3::Zero());
       for (int j = 0; g.base + (j + 0.5) * dx < top_right; ++j)
         emit(d.end_walls, Vec3(right + (i - 0.5) * dx, g.base + (j + 0.5) * dx, z),
-             roller_ends ? Vec3(1, 0, 0) : Vec3::Zero());
+             ends_slide ? Vec3(1, 0, 0) : Vec3::Zero());
     }
   }
 }
