@@ -68,6 +68,19 @@ TEST_P(KernelTest, DerivativeMatchesFiniteDifference) {
   EXPECT_DOUBLE_EQ(W->value(W->supportRadius() * 1.0001), 0.0);
 }
 
+// The pair loops use (dW/dr) / r, which a kernel may write without the division: it must be the
+// finite-difference derivative over r too, and vanish beyond the support.
+TEST_P(KernelTest, DerivativeOverRMatchesFiniteDifference) {
+  const auto [name, dim] = GetParam();
+  auto W = makeKernel(name, dim, 0.5);
+  for (double r = 0.05; r < W->supportRadius(); r += 0.0731) {
+    const double e = 1e-6;
+    const double fd = (W->value(r + e) - W->value(r - e)) / (2 * e) / r;
+    EXPECT_NEAR(W->derivativeOverR(r), fd, 1e-6 * std::max(1.0, std::abs(fd))) << name << " r=" << r;
+  }
+  EXPECT_NEAR(W->derivativeOverR(W->supportRadius() * 1.0001), 0.0, 1e-300);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllStyles, KernelTest,
                          ::testing::Values(Case{"wendland_c2", 2}, Case{"wendland_c2", 3}, Case{"cubic_spline", 2},
                                            Case{"cubic_spline", 3}),

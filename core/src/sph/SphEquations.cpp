@@ -95,32 +95,52 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   const double support2 = kernel.supportRadius() * kernel.supportRadius();
   const bool use_art_stress = settings_.artificial_stress > 0.0;
   const double n_exp = settings_.artificial_stress_exponent;
-  std::vector<char> has_r(use_art_stress ? p.size() : 0);
-  if (use_art_stress)
-    parallelFor(0, p.size(), [&](std::size_t a) { has_r[a] = !p.artificial_stress[a].isZero(0.0); });
+  const bool correct = settings_.gradient_correction;
+  const std::size_t n = p.size();
+  // What a pair reads of its neighbour b, once a particle and packed: sigma_b / rho_b^2 (eq. 2) and
+  // V_b = m_b / rho_b, the same expressions the pair used to evaluate (a division or two) once a pair.
+  scaled_stress_.resize(n * D * D);
+  volume_.resize(n);
+  has_r_.resize(use_art_stress ? n : 0);
+  parallelFor(0, n, [&](std::size_t b) {
+    const double rho = p.density[b];
+    Eigen::Map<MatD> scaled(&scaled_stress_[b * D * D]);
+    scaled = p.stress[b].template topLeftCorner<D, D>() / (rho * rho);
+    volume_[b] = p.mass[b] / rho;
+    if (use_art_stress) has_r_[b] = !p.artificial_stress[b].isZero(0.0);
+  });
 
-  pair_gradient_.resize(neighbours.pairSlots());
+  pair_index_.resize(neighbours.pairSlots());
+  pair_gradient_.resize(neighbours.pairSlots() * D);
+  pair_end_.resize(p.soilCount());
+  correction_.resize(p.soilCount() * D * D);
   parallelFor(0, p.soilCount(), [&](std::size_t a) {
     const Vec3& xa = p.position[a];
     const VecD va = p.velocity[a].template head<D>();
     const double rho_a = p.density[a];
-    const MatD sa = p.stress[a].template topLeftCorner<D, D>() / (rho_a * rho_a);
-    const bool has_r_a = use_art_stress && has_r[a];
+    const Eigen::Map<const MatD> sa(&scaled_stress_[a * D * D]);
+    const bool has_r_a = use_art_stress && has_r_[a];
     VecD acc = VecD::Zero();
     VecD push = VecD::Zero(), wall_normal = VecD::Zero();
+    MatD Bd = MatD::Zero();
+    // The pairs inside the support are packed at the front of a's row (neighbour and kernel gradient)
+    // for computeStrainRates, which then visits only those.
     std::size_t slot = neighbours.rowStart(a);
     for (int b : neighbours.of(a)) {
-      Vec3& cached = pair_gradient_[slot++];
-      cached.setZero();
       const Vec3 r = domain_.separation(xa, p.position[b]);
       const double d2 = r.squaredNorm();
       if (d2 >= support2) continue;
       const double d = std::sqrt(d2);
-      const Vec3 gW = SmoothingKernel::gradientOf(kernel, r, d);
-      cached = gW;
-      const VecD g = gW.template head<D>();
+      const VecD g = SmoothingKernel::gradientOf(kernel, r, d).template head<D>();
+      pair_index_[slot] = b;
+      Eigen::Map<VecD> cached(&pair_gradient_[slot * D]);
+      cached = g;
+      ++slot;
+      // sum V_b (x_b - x_a) (x) grad W, = I when consistent: positions and volumes are those the strain
+      // rates see (the kick between moves velocities only).
+      if (correct) Bd.noalias() -= volume_[b] * r.template head<D>() * g.transpose();
       const double rho_b = p.density[b];
-      MatD T = sa + p.stress[b].template topLeftCorner<D, D>() / (rho_b * rho_b);  // eq. 2
+      MatD T = sa + Eigen::Map<const MatD>(&scaled_stress_[static_cast<std::size_t>(b) * D * D]);  // eq. 2
       const double vr = (va - p.velocity[b].template head<D>()).dot(r.template head<D>());
       if (vr < 0.0) {  // Monaghan (1992) viscosity, approaching pairs only
         const double mu = h * vr / (d2 + 0.01 * h * h);
@@ -130,23 +150,26 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
         // into T that its packet loads then wait on: the same values, a third of the pair loop's time.
         T -= Pi * MatD::Identity();
       }
-      if (use_art_stress && (has_r_a || has_r[b])) {  // most soil is in compression: skip the pow
+      if (use_art_stress && (has_r_a || has_r_[b])) {  // most soil is in compression: skip the pow
         const double f = kernel.value(d) / w_spacing_;
         T += std::pow(f, n_exp) *
              (p.artificial_stress[a].template topLeftCorner<D, D>() + p.artificial_stress[b].template topLeftCorner<D, D>());
       }
       if constexpr (FrictionWalls) {
         if (p.kind[b] == ParticleKind::FrictionWall) {
-          const VecD n = p.wall_normal[b].template head<D>();
-          const VecD normal = (p.mass[b] * T * g).dot(n) * n;
+          const VecD nw = p.wall_normal[b].template head<D>();
+          const VecD normal = (p.mass[b] * T * g).dot(nw) * nw;
           acc += normal;
           push += normal;
-          wall_normal += n;
+          wall_normal += nw;
           continue;
         }
       }
       acc.noalias() += p.mass[b] * T * g;
     }
+    pair_end_[a] = slot;
+    Eigen::Map<MatD> correction(&correction_[a * D * D]);
+    correction = Bd;
     p.acceleration[a].setZero();
     p.acceleration[a].template head<D>() = acc;
     if constexpr (FrictionWalls) {
@@ -162,28 +185,21 @@ template <int D>
 void SphEquations::strainRatesOf(ParticleSet& p, const NeighbourList& neighbours) const {
   using MatD = Eigen::Matrix<double, D, D>;
   using VecD = Eigen::Matrix<double, D, 1>;
-  const double support2 = kernel_.supportRadius() * kernel_.supportRadius();
   parallelFor(0, p.soilCount(), [&](std::size_t a) {
-    const Vec3& xa = p.position[a];
     const VecD va = p.velocity[a].template head<D>();
     double drho = 0.0;
     MatD Ld = MatD::Zero();
-    MatD Bd = MatD::Zero();
-    std::size_t slot = neighbours.rowStart(a);
-    for (int b : neighbours.of(a)) {
-      const VecD g = pair_gradient_[slot++].template head<D>();
-      const Vec3 r = domain_.separation(xa, p.position[b]);
-      if (r.squaredNorm() >= support2) continue;  // the test computeForces made: the same pairs count
+    for (std::size_t slot = neighbours.rowStart(a); slot < pair_end_[a]; ++slot) {
+      const int b = pair_index_[slot];
+      const Eigen::Map<const VecD> g(&pair_gradient_[slot * D]);
       const VecD vab = va - p.velocity[b].template head<D>();
-      const double mb = p.mass[b];
-      const double Vb = mb / p.density[b];
-      drho += mb * vab.dot(g);                               // eq. 1
-      Ld.noalias() -= Vb * vab * g.transpose();              // sum V_b (v_b - v_a) (x) grad W
-      Bd.noalias() -= Vb * r.template head<D>() * g.transpose();  // sum V_b (x_b - x_a) (x) grad W, = I when consistent
+      drho += p.mass[b] * vab.dot(g);                  // eq. 1
+      Ld.noalias() -= volume_[b] * vab * g.transpose();  // sum V_b (v_b - v_a) (x) grad W
     }
     // The closed-form (cofactor) inverse of the D x D block: a full-pivot LU of the 3 x 3 went through
     // Eigen's general triangular solves and was 18% of a plane-strain step. Where the support is too
     // sparse to invert, the plain gradient.
+    const Eigen::Map<const MatD> Bd(&correction_[a * D * D]);
     if (settings_.gradient_correction && std::abs(Bd.determinant()) > 0.1) Ld = Ld * Bd.inverse();
     Mat3 L = Mat3::Zero();
     L.template topLeftCorner<D, D>() = Ld;

@@ -22,6 +22,8 @@ class SmoothingKernel {
   virtual double supportFactor() const = 0;
   virtual double value(double r) const = 0;       // W(r)
   virtual double derivative(double r) const = 0;  // dW/dr
+  // (dW/dr) / r, the factor of r_ab in grad W: a kernel may write it without dividing by r.
+  virtual double derivativeOverR(double r) const { return derivative(r) / r; }
 
   // Gradient with respect to x_a of W(|x_a - x_b|), given r_ab = x_a - x_b and r = |r_ab|.
   Vec3 gradient(const Vec3& r_ab, double r) const { return gradientOf(*this, r_ab, r); }
@@ -29,7 +31,7 @@ class SmoothingKernel {
   // inlined) without the vtable, as the SPH pair loops do.
   template <class K>
   static Vec3 gradientOf(const K& kernel, const Vec3& r_ab, double r) {
-    return r > 1e-12 * kernel.smoothingLength() ? Vec3(kernel.derivative(r) / r * r_ab) : Vec3::Zero();
+    return r > 1e-12 * kernel.smoothingLength() ? Vec3(kernel.derivativeOverR(r) * r_ab) : Vec3::Zero();
   }
 
  protected:

@@ -45,9 +45,17 @@ class SphEquations {
   SphSettings settings_;
   double sound_speed_;
   double w_spacing_;  // W(dx), the normaliser of the artificial-stress factor
-  // Kernel gradient of every candidate pair slot of the neighbour list (zero outside the support),
-  // from computeForces, for computeStrainRates: the positions do not change between the two.
-  mutable std::vector<Vec3> pair_gradient_;
+  // Per-step scratch of computeForces, read again by computeStrainRates (the positions and densities do
+  // not change between the two): per particle sigma/rho^2 and V = m/rho (D x D and scalar), per soil
+  // particle the correction sum B (D x D) and the end of its packed in-support pairs, and per pair slot
+  // the neighbour and its kernel gradient (D values).
+  mutable std::vector<double> scaled_stress_;
+  mutable std::vector<double> volume_;
+  mutable std::vector<char> has_r_;
+  mutable std::vector<double> correction_;
+  mutable std::vector<std::size_t> pair_end_;
+  mutable std::vector<int> pair_index_;
+  mutable std::vector<double> pair_gradient_;
 };
 
 }  // namespace landslide

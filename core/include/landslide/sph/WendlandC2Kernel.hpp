@@ -23,9 +23,19 @@ class WendlandC2Kernel final : public SmoothingKernel {
     const double t = 1.0 - 0.5 * q;
     return -5.0 * norm_ * q * t * t * t / h_;
   }
+  // -5 a_d q t^3 / (h r) with q / r = 1 / h: no division in the pair loops (three divisions there were
+  // about 40% of the momentum loop's samples).
+  double derivativeOverR(double r) const override {
+    if (r >= support_) return 0.0;
+    const double t = 1.0 - half_inv_h_ * r;
+    return gradient_norm_ * t * t * t;
+  }
 
  private:
-  double norm_;  // a_d / h^d
+  double norm_;           // a_d / h^d
+  double gradient_norm_;  // -5 a_d / h^(d+2)
+  double half_inv_h_;     // 1 / (2h)
+  double support_;        // 2h
 };
 
 }  // namespace landslide
