@@ -74,3 +74,21 @@ TEST(LinearTangentialLaw, StiffnessIsTheRatioOfTheNormalOne) {
   const Vec3 f = law->force(Vec3(0, 0, 2e-3), Vec3(1, 0, 0), 1e6, 1e-5, kn, p, 1e-6, spring);
   EXPECT_NEAR(f.z(), -2e5 * 2e-9, 1e-18);
 }
+
+TEST(MindlinTangentialLaw, TheSpringTurnsWithTheContactPlaneAtItsLength) {
+  // A sticking contact whose normal turned by 10 degrees about y: the stored displacement is taken into
+  // the new tangent plane at its old length (Cundall-Strack's objective rotation), not shortened by the
+  // projection, and the force is the spring's on that turned displacement.
+  const auto law = makeTangentialContactLaw("mindlin", undamped());
+  const PairProperties p = glassBeads();
+  const double overlap = 1e-5, fn = 1e6, angle = 10.0 * M_PI / 180.0;
+  Vec3 spring(2e-9, 0.0, 0.0);
+  const Vec3 n(std::sin(angle), 0.0, std::cos(angle));
+  const Vec3 f = law->force(Vec3::Zero(), n, fn, overlap, 0.0, p, 1e-6, spring);
+  EXPECT_NEAR(spring.norm(), 2e-9, 1e-23);
+  EXPECT_NEAR(spring.dot(n), 0.0, 1e-24);
+  const Vec3 turned = 2e-9 * Vec3(std::cos(angle), 0.0, -std::sin(angle));
+  EXPECT_NEAR((spring - turned).norm(), 0.0, 1e-23);
+  const double kt = 8.0 * 4e9 * std::sqrt(0.01 * overlap);
+  EXPECT_NEAR((f + kt * turned).norm(), 0.0, 1e-12 * kt * 2e-9);
+}

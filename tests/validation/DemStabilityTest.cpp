@@ -283,3 +283,25 @@ TEST(DemStability, RestAtAFractionOfThePeakKineticEnergyAndItsRestart) {
   ASSERT_TRUE(again.continueUntilRest(2.0, [](const DemSolver&) {}));
   EXPECT_EQ(again.stepCount(), solver.stepCount());
 }
+
+TEST(DemStability, AFreeSpinTurnsTheGrainByTheAngleOfItsAngularVelocity) {
+  // A sphere spinning in free space (no gravity, no walls) about a fixed axis: after t its orientation
+  // is the rotation by |w| t about w, whichever way drift() composes the per-step turns (the series
+  // for a small step's angle, sin and cos for a large one).
+  for (const double dt : {1e-5, 4.5e-4, 2e-3}) {
+    DemSettings s;
+    s.gravity = Vec3::Zero();
+    s.time_step = dt;
+    const Vec3 w = 40.0 * Vec3(1.0, 2.0, 2.0) / 3.0;  // |w| = 40 rad/s: 2e-4, 9e-3 (the series at its most) or 4e-2 rad a half step
+    DemParticles p;
+    p.add(SuperQuadric::sphere(0.01), 2500.0, Vec3::Zero(), Quat::Identity());
+    p.angular_momentum[0] = p.inertia[0].x() * w;
+    p.angular_velocity[0] = w;
+    DemSolver solver(s, std::move(p));
+    const int steps = 1000;
+    for (int k = 0; k < steps; ++k) solver.step();
+    const Quat expected(Eigen::AngleAxisd(w.norm() * steps * dt, w.normalized()));
+    EXPECT_NEAR(solver.particles().orientation[0].angularDistance(expected), 0.0, 1e-10) << "dt " << dt;
+    EXPECT_NEAR((solver.particles().angular_velocity[0] - w).norm(), 0.0, 1e-12) << "dt " << dt;
+  }
+}

@@ -25,6 +25,16 @@ double HertzLaw::elasticEnergy(double d, const PairProperties& p) const {
   return 0.4 * hertzK(p) * d * d * std::sqrt(d);  // d^2.5 without pow: this runs for every contact
 }
 
+NormalResponse HertzLaw::respond(double d, double rate, const PairProperties& p) const {
+  // The three calls' expressions with sqrt(R*), sqrt(d) and d^(1/4) taken once: four square roots a
+  // contact instead of eight (every contact of a step comes here), and the same values.
+  const double K = hertzK(p);
+  const double s = std::sqrt(d);
+  const double d4 = std::sqrt(s);
+  return {std::max(0.0, K * d * d4 * d4 + c_ * std::sqrt(K * p.effective_mass) * d4 * rate), 1.5 * K * s,
+          0.4 * K * d * d * s};
+}
+
 double HertzLaw::collisionTime(const PairProperties& p, double v) const {
   return hertzImpact(p.effective_modulus, p.effective_radius, p.effective_mass, v).contact_time;
 }

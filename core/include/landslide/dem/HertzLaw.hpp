@@ -13,6 +13,7 @@ class HertzLaw final : public NormalContactLaw {
   double stiffness(double overlap, const PairProperties& p) const override;
   double elasticEnergy(double overlap, const PairProperties& p) const override;
   double collisionTime(const PairProperties& p, double impact_speed) const override;
+  NormalResponse respond(double overlap, double overlap_rate, const PairProperties& p) const override;
   double dampingCoefficient() const { return c_; }
 
  private:

@@ -9,6 +9,13 @@
 
 namespace landslide::dem {
 
+// What a contact needs of the normal law at one overlap, from one call.
+struct NormalResponse {
+  double force = 0.0;
+  double stiffness = 0.0;
+  double elastic_energy = 0.0;
+};
+
 class NormalContactLaw {
  public:
   virtual ~NormalContactLaw() = default;
@@ -19,6 +26,11 @@ class NormalContactLaw {
   virtual double stiffness(double overlap, const PairProperties& p) const = 0;
   // Elastic energy stored at overlap d (for energy balances).
   virtual double elasticEnergy(double overlap, const PairProperties& p) const = 0;
+  // force, stiffness and elasticEnergy at once: a law overrides it where the three share their costly
+  // parts (Hertz: the square roots), with the same values as the three calls.
+  virtual NormalResponse respond(double overlap, double overlap_rate, const PairProperties& p) const {
+    return {force(overlap, overlap_rate, p), stiffness(overlap, p), elasticEnergy(overlap, p)};
+  }
   // Duration of an undamped collision at impact speed v (for the time step).
   virtual double collisionTime(const PairProperties& p, double impact_speed) const = 0;
 };
