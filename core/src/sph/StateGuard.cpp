@@ -17,26 +17,40 @@ void StateGuard::check(const ParticleSet& p, std::size_t step, double time, doub
   const double vmax2 = limits_.max_speed * limits_.max_speed;
   const double rho_lo = limits_.min_density_ratio * limits_.reference_density;
   const double rho_hi = limits_.max_density_ratio * limits_.reference_density;
-  for (std::size_t a = 0; a < p.soilCount(); ++a) {
+  auto finite = [&](std::size_t a) {
+    return p.position[a].allFinite() && p.velocity[a].allFinite() && p.stress[a].allFinite() &&
+           std::isfinite(p.density[a]) && std::isfinite(p.plastic_strain[a]);
+  };
+  auto inside = [&](std::size_t a) {
     const Vec3& x = p.position[a];
-    if (!x.allFinite() || !p.velocity[a].allFinite() || !p.stress[a].allFinite() || !std::isfinite(p.density[a]) ||
-        !std::isfinite(p.plastic_strain[a]))
-      fail(a, "NaN or Inf in the particle state");
-    if (x.x() < limits_.lower.x() || x.x() > limits_.upper.x() || x.y() < limits_.lower.y() ||
-        x.y() > limits_.upper.y())
-      fail(a, "particle left the domain");
-    if (p.density[a] < rho_lo || p.density[a] > rho_hi) {
+    return !(x.x() < limits_.lower.x() || x.x() > limits_.upper.x() || x.y() < limits_.lower.y() ||
+             x.y() > limits_.upper.y());
+  };
+  auto densityOk = [&](std::size_t a) { return !(p.density[a] < rho_lo || p.density[a] > rho_hi); };
+  auto speedOk = [&](std::size_t a) { return !(p.velocity[a].squaredNorm() > vmax2); };
+  // The first particle that fails any rule, found in parallel (this runs every step: serially it was
+  // the master thread's work while the other waited), then reported as the serial scan reported it.
+  const long long n = static_cast<long long>(p.soilCount());
+  long long first = n;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (long long i = 0; i < n; ++i) {
+    const auto a = static_cast<std::size_t>(i);
+    if (i < first && !(finite(a) && inside(a) && densityOk(a) && speedOk(a))) first = i;
+  }
+  if (first < n) {
+    const auto a = static_cast<std::size_t>(first);
+    if (!finite(a)) fail(a, "NaN or Inf in the particle state");
+    if (!inside(a)) fail(a, "particle left the domain");
+    if (!densityOk(a)) {
       std::ostringstream what;
       what << "density " << p.density[a] << " kg/m^3 outside " << limits_.min_density_ratio << "-"
            << limits_.max_density_ratio << " times the initial density";
       fail(a, what.str());
     }
-    if (p.velocity[a].squaredNorm() > vmax2) {
-      std::ostringstream what;
-      what << "speed " << p.velocity[a].norm() << " m/s above " << limits_.max_speed
-           << " m/s, half the P-wave speed: the weakly compressible scheme has broken down (material too soft for its load, or time.cfl too large)";
-      fail(a, what.str());
-    }
+    std::ostringstream what;
+    what << "speed " << p.velocity[a].norm() << " m/s above " << limits_.max_speed
+         << " m/s, half the P-wave speed: the weakly compressible scheme has broken down (material too soft for its load, or time.cfl too large)";
+    fail(a, what.str());
   }
   if (dt < limits_.min_time_step) {
     std::ostringstream msg;
