@@ -97,28 +97,39 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   const double n_exp = settings_.artificial_stress_exponent;
   const bool correct = settings_.gradient_correction;
   const std::size_t n = p.size();
-  // What a pair reads of its neighbour b, once a particle and packed: sigma_b / rho_b^2 (eq. 2) and
-  // V_b = m_b / rho_b, the same expressions the pair used to evaluate (a division or two) once a pair.
-  scaled_stress_.resize(n * D * D);
+  // What a pair reads of its neighbour b, once a particle and packed in one record (position, velocity,
+  // density, mass, V_b = m_b / rho_b, sigma_b / rho_b^2): the pair used to evaluate the divisions once a
+  // pair, and to gather them from five arrays. Plane strain packs x and y only (z is zero there).
+  constexpr int XD = D == 2 ? 2 : 3;
+  constexpr int kV = XD, kRho = XD + D, kM = kRho + 1, kVol = kM + 1, kS = kVol + 1, kStride = kS + D * D;
+  pack_.resize(n * kStride);
   volume_.resize(n);
   has_r_.resize(use_art_stress ? n : 0);
   parallelFor(0, n, [&](std::size_t b) {
+    double* q = &pack_[b * kStride];
     const double rho = p.density[b];
-    Eigen::Map<MatD> scaled(&scaled_stress_[b * D * D]);
+    for (int k = 0; k < XD; ++k) q[k] = p.position[b][k];
+    for (int k = 0; k < D; ++k) q[kV + k] = p.velocity[b][k];
+    q[kRho] = rho;
+    q[kM] = p.mass[b];
+    q[kVol] = volume_[b] = p.mass[b] / rho;
+    Eigen::Map<MatD> scaled(q + kS);
     scaled = p.stress[b].template topLeftCorner<D, D>() / (rho * rho);
-    volume_[b] = p.mass[b] / rho;
     if (use_art_stress) has_r_[b] = !p.artificial_stress[b].isZero(0.0);
   });
 
+  using VecX = Eigen::Matrix<double, XD, 1>;
+  const std::size_t soil = p.soilCount();
   pair_index_.resize(neighbours.pairSlots());
   pair_gradient_.resize(neighbours.pairSlots() * D);
-  pair_end_.resize(p.soilCount());
-  correction_.resize(p.soilCount() * D * D);
-  parallelFor(0, p.soilCount(), [&](std::size_t a) {
-    const Vec3& xa = p.position[a];
-    const VecD va = p.velocity[a].template head<D>();
-    const double rho_a = p.density[a];
-    const Eigen::Map<const MatD> sa(&scaled_stress_[a * D * D]);
+  pair_end_.resize(soil);
+  correction_.resize(soil * D * D);
+  parallelFor(0, soil, [&](std::size_t a) {
+    const double* qa = &pack_[a * kStride];
+    const Eigen::Map<const VecX> xa(qa);
+    const Eigen::Map<const VecD> va(qa + kV);
+    const double rho_a = qa[kRho];
+    const Eigen::Map<const MatD> sa(qa + kS);
     const bool has_r_a = use_art_stress && has_r_[a];
     VecD acc = VecD::Zero();
     VecD push = VecD::Zero(), wall_normal = VecD::Zero();
@@ -127,21 +138,25 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     // for computeStrainRates, which then visits only those.
     std::size_t slot = neighbours.rowStart(a);
     for (int b : neighbours.of(a)) {
-      const Vec3 r = domain_.separation(xa, p.position[b]);
+      const double* qb = &pack_[static_cast<std::size_t>(b) * kStride];
+      VecD r;
+      if constexpr (D == 2) r = xa - Eigen::Map<const VecX>(qb);
+      else r = domain_.separation(Vec3(xa), Vec3(Eigen::Map<const VecX>(qb)));
       const double d2 = r.squaredNorm();
       if (d2 >= support2) continue;
       const double d = std::sqrt(d2);
-      const VecD g = SmoothingKernel::gradientOf(kernel, r, d).template head<D>();
+      // grad W = (dW/dr)/r r_ab (SmoothingKernel::gradientOf), zero at coincident points.
+      const VecD g = (d > 1e-12 * h ? kernel.derivativeOverR(d) : 0.0) * r;
       pair_index_[slot] = b;
       Eigen::Map<VecD> cached(&pair_gradient_[slot * D]);
       cached = g;
       ++slot;
       // sum V_b (x_b - x_a) (x) grad W, = I when consistent: positions and volumes are those the strain
       // rates see (the kick between moves velocities only).
-      if (correct) Bd.noalias() -= volume_[b] * r.template head<D>() * g.transpose();
-      const double rho_b = p.density[b];
-      MatD T = sa + Eigen::Map<const MatD>(&scaled_stress_[static_cast<std::size_t>(b) * D * D]);  // eq. 2
-      const double vr = (va - p.velocity[b].template head<D>()).dot(r.template head<D>());
+      if (correct) Bd.noalias() -= qb[kVol] * r * g.transpose();
+      const double rho_b = qb[kRho];
+      MatD T = sa + Eigen::Map<const MatD>(qb + kS);  // eq. 2
+      const double vr = (va - Eigen::Map<const VecD>(qb + kV)).dot(r);
       if (vr < 0.0) {  // Monaghan (1992) viscosity, approaching pairs only
         const double mu = h * vr / (d2 + 0.01 * h * h);
         const double Pi = (-settings_.viscosity_alpha * sound_speed_ * mu + settings_.viscosity_beta * mu * mu) /
@@ -156,16 +171,17 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
              (p.artificial_stress[a].template topLeftCorner<D, D>() + p.artificial_stress[b].template topLeftCorner<D, D>());
       }
       if constexpr (FrictionWalls) {
-        if (p.kind[b] == ParticleKind::FrictionWall) {
+        // Soil comes first in the particle set: only b past it can be a wall.
+        if (static_cast<std::size_t>(b) >= soil && p.kind[b] == ParticleKind::FrictionWall) {
           const VecD nw = p.wall_normal[b].template head<D>();
-          const VecD normal = (p.mass[b] * T * g).dot(nw) * nw;
+          const VecD normal = (qb[kM] * T * g).dot(nw) * nw;
           acc += normal;
           push += normal;
           wall_normal += nw;
           continue;
         }
       }
-      acc.noalias() += p.mass[b] * T * g;
+      acc.noalias() += qb[kM] * T * g;
     }
     pair_end_[a] = slot;
     Eigen::Map<MatD> correction(&correction_[a * D * D]);
