@@ -60,6 +60,14 @@ void SphEquations::computeArtificialStress(ParticleSet& p) const {
 
 namespace {
 
+// One particle's record for the pair loops, written by computeForces: position (plane strain: x and y
+// only, z is zero there), velocity at the force evaluation, density, mass, V = m / rho, sigma / rho^2.
+template <int D>
+struct PackedParticle {
+  static constexpr int XD = D == 2 ? 2 : 3;
+  static constexpr int kV = XD, kRho = XD + D, kM = kRho + 1, kVol = kM + 1, kS = kVol + 1, kStride = kS + D * D;
+};
+
 // Runs `fn` with the kernel as its own class, so that the pair loops inline its derivative instead of
 // calling it through the vtable once a pair (7% of a plane-strain step in the profile).
 template <class Fn>
@@ -97,13 +105,11 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   const double n_exp = settings_.artificial_stress_exponent;
   const bool correct = settings_.gradient_correction;
   const std::size_t n = p.size();
-  // What a pair reads of its neighbour b, once a particle and packed in one record (position, velocity,
-  // density, mass, V_b = m_b / rho_b, sigma_b / rho_b^2): the pair used to evaluate the divisions once a
-  // pair, and to gather them from five arrays. Plane strain packs x and y only (z is zero there).
-  constexpr int XD = D == 2 ? 2 : 3;
-  constexpr int kV = XD, kRho = XD + D, kM = kRho + 1, kVol = kM + 1, kS = kVol + 1, kStride = kS + D * D;
+  // What a pair reads of its neighbour b, once a particle and packed in one record (PackedParticle):
+  // the pair used to evaluate the divisions once a pair, and to gather them from five arrays.
+  using L = PackedParticle<D>;
+  constexpr int XD = L::XD, kV = L::kV, kRho = L::kRho, kM = L::kM, kVol = L::kVol, kS = L::kS, kStride = L::kStride;
   pack_.resize(n * kStride);
-  volume_.resize(n);
   has_r_.resize(use_art_stress ? n : 0);
   parallelFor(0, n, [&](std::size_t b) {
     double* q = &pack_[b * kStride];
@@ -112,7 +118,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     for (int k = 0; k < D; ++k) q[kV + k] = p.velocity[b][k];
     q[kRho] = rho;
     q[kM] = p.mass[b];
-    q[kVol] = volume_[b] = p.mass[b] / rho;
+    q[kVol] = p.mass[b] / rho;
     Eigen::Map<MatD> scaled(q + kS);
     scaled = p.stress[b].template topLeftCorner<D, D>() / (rho * rho);
     if (use_art_stress) has_r_[b] = !p.artificial_stress[b].isZero(0.0);
@@ -145,8 +151,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
       const double d2 = r.squaredNorm();
       if (d2 >= support2) continue;
       const double d = std::sqrt(d2);
-      // grad W = (dW/dr)/r r_ab (SmoothingKernel::gradientOf), zero at coincident points.
-      const VecD g = (d > 1e-12 * h ? kernel.derivativeOverR(d) : 0.0) * r;
+      const VecD g = SmoothingKernel::gradientOf(kernel, r, d);
       pair_index_[slot] = b;
       Eigen::Map<VecD> cached(&pair_gradient_[slot * D]);
       cached = g;
@@ -201,16 +206,18 @@ template <int D>
 void SphEquations::strainRatesOf(ParticleSet& p, const NeighbourList& neighbours) const {
   using MatD = Eigen::Matrix<double, D, D>;
   using VecD = Eigen::Matrix<double, D, 1>;
+  using L = PackedParticle<D>;
   parallelFor(0, p.soilCount(), [&](std::size_t a) {
     const VecD va = p.velocity[a].template head<D>();
     double drho = 0.0;
     MatD Ld = MatD::Zero();
     for (std::size_t slot = neighbours.rowStart(a); slot < pair_end_[a]; ++slot) {
       const int b = pair_index_[slot];
+      const double* qb = &pack_[static_cast<std::size_t>(b) * L::kStride];  // m and V (the velocity is new)
       const Eigen::Map<const VecD> g(&pair_gradient_[slot * D]);
       const VecD vab = va - p.velocity[b].template head<D>();
-      drho += p.mass[b] * vab.dot(g);                  // eq. 1
-      Ld.noalias() -= volume_[b] * vab * g.transpose();  // sum V_b (v_b - v_a) (x) grad W
+      drho += qb[L::kM] * vab.dot(g);                  // eq. 1
+      Ld.noalias() -= qb[L::kVol] * vab * g.transpose();  // sum V_b (v_b - v_a) (x) grad W
     }
     // The closed-form (cofactor) inverse of the D x D block: a full-pivot LU of the 3 x 3 went through
     // Eigen's general triangular solves and was 18% of a plane-strain step. Where the support is too

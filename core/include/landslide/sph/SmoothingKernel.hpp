@@ -29,9 +29,10 @@ class SmoothingKernel {
   Vec3 gradient(const Vec3& r_ab, double r) const { return gradientOf(*this, r_ab, r); }
   // The same gradient on a kernel's own class K: where K is final, its derivative is called (and
   // inlined) without the vtable, as the SPH pair loops do.
-  template <class K>
-  static Vec3 gradientOf(const K& kernel, const Vec3& r_ab, double r) {
-    return r > 1e-12 * kernel.smoothingLength() ? Vec3(kernel.derivativeOverR(r) * r_ab) : Vec3::Zero();
+  // V is the separation's vector type (the plane-strain loops pass the x-y block alone).
+  template <class K, class V>
+  static V gradientOf(const K& kernel, const V& r_ab, double r) {
+    return r > 1e-12 * kernel.smoothingLength() ? V(kernel.derivativeOverR(r) * r_ab) : V(V::Zero());
   }
 
  protected:

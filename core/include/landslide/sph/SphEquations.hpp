@@ -46,11 +46,10 @@ class SphEquations {
   double sound_speed_;
   double w_spacing_;  // W(dx), the normaliser of the artificial-stress factor
   // Per-step scratch of computeForces, read again by computeStrainRates (the positions and densities do
-  // not change between the two): per particle V = m/rho, per soil
-  // particle the correction sum B (D x D) and the end of its packed in-support pairs, and per pair slot
-  // the neighbour and its kernel gradient (D values).
-  mutable std::vector<double> pack_;  // per particle: x, v, rho, m, V, sigma / rho^2 (computeForces)
-  mutable std::vector<double> volume_;
+  // not change between the two): per particle a packed record (x, v, rho, m, V = m/rho, sigma/rho^2), per
+  // soil particle the correction sum B (D x D) and the end of its packed in-support pairs, and per pair
+  // slot the neighbour and its kernel gradient (D values).
+  mutable std::vector<double> pack_;
   mutable std::vector<char> has_r_;
   mutable std::vector<double> correction_;
   mutable std::vector<std::size_t> pair_end_;
