@@ -29,4 +29,16 @@ void parallelForBalanced(std::size_t begin, std::size_t end, Body&& body) {
   for (long long i = b; i < e; ++i) body(static_cast<std::size_t>(i));
 }
 
+// The first index in [begin, end) where `fails` holds, or end: found in parallel (a min-reduction), the
+// index a serial scan would give. For the per-step guards, which scan every particle.
+template <class Pred>
+std::size_t firstWhere(std::size_t begin, std::size_t end, Pred&& fails) {
+  const long long b = static_cast<long long>(begin), e = static_cast<long long>(end);
+  long long first = e;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (long long i = b; i < e; ++i)
+    if (i < first && fails(static_cast<std::size_t>(i))) first = i;
+  return static_cast<std::size_t>(first);
+}
+
 }  // namespace landslide

@@ -421,12 +421,8 @@ void DemSolver::guard() const {
   };
   // The first particle that fails, found in parallel (this runs every step), reported as a serial scan
   // would report it.
-  const long long n = static_cast<long long>(p.size());
-  long long first = n;
-#pragma omp parallel for schedule(static) reduction(min : first)
-  for (long long i = 0; i < n; ++i)
-    if (i < first && !(finite(i) && inside(i))) first = i;
-  if (first < n) fail(first, finite(first) ? "particle left the domain box" : "NaN or Inf in the particle state");
+  const std::size_t first = firstWhere(0, p.size(), [&](std::size_t i) { return !(finite(i) && inside(i)); });
+  if (first < p.size()) fail(first, finite(first) ? "particle left the domain box" : "NaN or Inf in the particle state");
   if (diagnostics_.max_overlap_ratio > settings_.max_overlap_ratio) {
     std::ostringstream m;
     m << "DEM: contact overlap " << diagnostics_.max_overlap_ratio << " of the smaller radius exceeds the bound "

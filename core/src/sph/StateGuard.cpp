@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "landslide/ParallelFor.hpp"
 #include "landslide/sph/SphSolver.hpp"
 
 namespace landslide {
@@ -30,15 +31,9 @@ void StateGuard::check(const ParticleSet& p, std::size_t step, double time, doub
   auto speedOk = [&](std::size_t a) { return !(p.velocity[a].squaredNorm() > vmax2); };
   // The first particle that fails any rule, found in parallel (this runs every step: serially it was
   // the master thread's work while the other waited), then reported as the serial scan reported it.
-  const long long n = static_cast<long long>(p.soilCount());
-  long long first = n;
-#pragma omp parallel for schedule(static) reduction(min : first)
-  for (long long i = 0; i < n; ++i) {
-    const auto a = static_cast<std::size_t>(i);
-    if (i < first && !(finite(a) && inside(a) && densityOk(a) && speedOk(a))) first = i;
-  }
-  if (first < n) {
-    const auto a = static_cast<std::size_t>(first);
+  const std::size_t a =
+      firstWhere(0, p.soilCount(), [&](std::size_t i) { return !(finite(i) && inside(i) && densityOk(i) && speedOk(i)); });
+  if (a < p.soilCount()) {
     if (!finite(a)) fail(a, "NaN or Inf in the particle state");
     if (!inside(a)) fail(a, "particle left the domain");
     if (!densityOk(a)) {
