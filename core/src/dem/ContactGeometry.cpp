@@ -163,19 +163,23 @@ bool minimise(const WorldSupport& a, const WorldSupport& b, const Vec3& d, Vec3 
 
 }  // namespace
 
+std::optional<ContactGeometry> sphereContact(const Vec3& ca, double ra, const Vec3& cb, double rb) {
+  const Vec3 d = cb - ca;
+  const double dist = d.norm();
+  const double overlap = ra + rb - dist;
+  if (overlap <= 0.0 || dist <= 0.0) return std::nullopt;
+  ContactGeometry c;
+  c.overlap = overlap;
+  c.normal = d / dist;
+  c.point = ca + (ra - 0.5 * overlap) * c.normal;
+  return c;
+}
+
 std::optional<ContactGeometry> bodyContact(const BodyPose& a, const BodyPose& b, const Vec3* warm_normal) {
+  if (a.shape->isSphere() && b.shape->isSphere())
+    return sphereContact(a.centre, a.shape->semiAxes().x(), b.centre, b.shape->semiAxes().x());
   const Vec3 d = b.centre - a.centre;
   const double dist = d.norm();
-  if (a.shape->isSphere() && b.shape->isSphere()) {
-    const double ra = a.shape->semiAxes().x(), rb = b.shape->semiAxes().x();
-    const double overlap = ra + rb - dist;
-    if (overlap <= 0.0 || dist <= 0.0) return std::nullopt;
-    ContactGeometry c;
-    c.overlap = overlap;
-    c.normal = d / dist;
-    c.point = a.centre + (ra - 0.5 * overlap) * c.normal;
-    return c;
-  }
   const double scale = a.shape->boundingRadius() + b.shape->boundingRadius();
   // Starting normals: last step's, the line of centres, and the body axes facing the other body
   // (the face normals of blocky shapes, where a face-to-face contact has its minimum).

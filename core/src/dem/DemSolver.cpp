@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -129,6 +130,7 @@ DemParticles& DemSolver::mutableParticles() {
   rest_since_ = -1.0;
   peak_kinetic_energy_ = 0.0;
   pair_records_.clear();
+  slots_hold_history_ = false;
   wall_records_.clear();
   pairs_built_at_.clear();
   return particles_;
@@ -146,22 +148,67 @@ void DemSolver::scaleMotion(double factor) {
 
 void DemSolver::updateCandidatePairs() {
   const auto& x = particles_.position;
-  if (!domain_.anyMovedFurtherThan(x, pairs_built_at_, 0.5 * pairs_skin_)) return;
+  if (slots_hold_history_ && !domain_.anyMovedFurtherThan(x, pairs_built_at_, 0.5 * pairs_skin_)) return;
+  if (slots_hold_history_) pair_records_ = pairRecordsOfSlots();
   pairs_skin_ = settings_.neighbour_skin * particles_.maxBoundingRadius();
   broad_phase_.candidatePairs(particles_, domain_, pairs_, pairs_skin_);
   pairs_built_at_ = x;
   ++pair_rebuilds_;
+  contact_bodies_.resize(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const SuperQuadric& q = particles_.shape[i];
+    contact_bodies_[i] = {q.boundingRadius(), q.equivalentRadius(), particles_.mass[i], q.isSphere()};
+  }
+  if (pairs_.size() >= (std::size_t(1) << 31))
+    throw std::invalid_argument("a DEM scene may have at most 2^31 candidate pairs; it has " +
+                                std::to_string(pairs_.size()));
+  // The histories go over to the new candidates by one merge of the two key-sorted lists (the
+  // candidates are sorted by (i, j), and the records were written in that order).
+  pair_touching_.resize(pairs_.size());
+  pair_history_.resize(pairs_.size());
+  pair_force_.resize(pairs_.size());
+  pair_diagnostic_.resize(pairs_.size());
+  for (std::size_t k = 0, r = 0; k < pairs_.size(); ++k) {
+    const std::uint64_t key = pairKey(pairs_[k].first, pairs_[k].second);
+    while (r < pair_records_.size() && pair_records_[r].key < key) ++r;
+    const bool found = r < pair_records_.size() && pair_records_[r].key == key;
+    pair_touching_[k] = found;
+    pair_history_[k] = found ? pair_records_[r].history : ContactHistory{};
+  }
+  pair_records_.clear();
+  slots_hold_history_ = true;
+  const std::size_t n = particles_.size();
+  incident_start_.assign(n + 1, 0);
+  for (const auto& [i, j] : pairs_) {
+    ++incident_start_[i + 1];
+    ++incident_start_[j + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) incident_start_[i + 1] += incident_start_[i];
+  incident_.resize(2 * pairs_.size());
+  std::vector<std::uint32_t> fill(incident_start_.begin(), incident_start_.end() - 1);
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const auto pk = static_cast<std::uint32_t>(k << 1);
+    incident_[fill[pairs_[k].first]++] = pk;
+    incident_[fill[pairs_[k].second]++] = pk | 1u;
+  }
+}
+
+std::vector<DemContactRecord> DemSolver::pairRecordsOfSlots() const {
+  std::vector<Record> records;
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    if (pair_touching_[k]) records.push_back({pairKey(pairs_[k].first, pairs_[k].second), pair_history_[k]});
+  return records;
 }
 
 PairProperties DemSolver::pairProperties(std::size_t i, std::size_t j) const {
-  const double mi = particles_.mass[i], mj = particles_.mass[j];
-  const double ri = particles_.shape[i].equivalentRadius(), rj = particles_.shape[j].equivalentRadius();
+  const ContactBody &a = contact_bodies_[i], &b = contact_bodies_[j];
+  const double mi = a.mass, mj = b.mass, ri = a.equivalent_radius, rj = b.equivalent_radius;
   return {mi * mj / (mi + mj), ri * rj / (ri + rj), effective_modulus_, effective_shear_modulus_,
           settings_.contact.friction, settings_.contact.rolling_friction};
 }
 
 PairProperties DemSolver::wallProperties(std::size_t i) const {
-  return {particles_.mass[i], particles_.shape[i].equivalentRadius(), wall_modulus_, wall_shear_modulus_,
+  return {contact_bodies_[i].mass, contact_bodies_[i].equivalent_radius, wall_modulus_, wall_shear_modulus_,
           settings_.wall_friction, settings_.wall_rolling_friction};
 }
 
@@ -220,64 +267,73 @@ void DemSolver::computeForces() {
 
 void DemSolver::pairForces() {
   updateCandidatePairs();
-  pair_slots_.resize(pairs_.size());
-  auto& slots = pair_slots_;
-  // Each candidate's contact history of the last step, by one merge of the two key-sorted lists (the
-  // candidates are sorted by (i, j), and the records were written in that order), not a binary search
-  // per pair.
-  pair_history_.resize(pairs_.size());
-  for (std::size_t k = 0, r = 0; k < pairs_.size(); ++k) {
-    const std::uint64_t key = pairKey(pairs_[k].first, pairs_[k].second);
-    while (r < pair_records_.size() && pair_records_[r].key < key) ++r;
-    pair_history_[k] = r < pair_records_.size() && pair_records_[r].key == key ? static_cast<std::int32_t>(r) : -1;
-  }
   const auto& p = particles_;
   parallelForBalanced(0, pairs_.size(), [&](std::size_t k) {
-    slots[k].touching = false;
+    const bool had = pair_touching_[k];  // its history is last step's contact
+    pair_touching_[k] = 0;
     const auto [i, j] = pairs_[k];
+    const ContactBody &bi = contact_bodies_[i], &bj = contact_bodies_[j];
     // The skin's candidates: only pairs whose bounding spheres overlap now go on (what a list built
     // this step would hold, so the forces do not depend on the skin).
     const Vec3 sep = domain_.separation(p.position[j], p.position[i]);
-    const double reach = p.shape[i].boundingRadius() + p.shape[j].boundingRadius();
+    const double reach = bi.bounding_radius + bj.bounding_radius;
     if (!(sep.squaredNorm() < reach * reach)) return;
     const Vec3 cj = p.position[i] + sep;
-    const BodyPose a{&p.shape[i], p.position[i], p.shape[i].isSphere() ? Mat3::Identity() : p.orientation[i].toRotationMatrix()};
-    const BodyPose b{&p.shape[j], cj, p.shape[j].isSphere() ? Mat3::Identity() : p.orientation[j].toRotationMatrix()};
-    // The box test pays only ahead of the general narrow phase (finite-difference Newton on blocky
-    // shapes); for spheres and ellipsoids the narrow phase's first evaluation rejects a separated pair
-    // as cheaply (measured on the default landslide: 12% faster without it, the same forces).
-    auto closedForm = [](const SuperQuadric& q) { return q.isSphere() || q.blockiness() == 2.0; };
-    if (!(closedForm(p.shape[i]) && closedForm(p.shape[j])) && !orientedBoxesOverlap(a, b)) return;
-    PairSlot& slot = slots[k];
-    const ContactHistory* old = pair_history_[k] >= 0 ? &pair_records_[pair_history_[k]].history : nullptr;
-    slot.history = old ? *old : ContactHistory{};
-    const auto g = bodyContact(a, b, old ? &old->normal : nullptr);
+    ContactHistory& history = pair_history_[k];
+    std::optional<ContactGeometry> g;
+    if (bi.sphere && bj.sphere) {
+      // Spheres: the closed form, with no pose or shape to read.
+      if (!had) history = ContactHistory{};
+      g = sphereContact(p.position[i], bi.bounding_radius, cj, bj.bounding_radius);
+    } else {
+      const BodyPose a{&p.shape[i], p.position[i], bi.sphere ? Mat3::Identity() : p.orientation[i].toRotationMatrix()};
+      const BodyPose b{&p.shape[j], cj, bj.sphere ? Mat3::Identity() : p.orientation[j].toRotationMatrix()};
+      // The box test pays only ahead of the general narrow phase (finite-difference Newton on blocky
+      // shapes); for ellipsoids the narrow phase's first evaluation rejects a separated pair as cheaply
+      // (measured on the default landslide: 12% faster without it, the same forces).
+      auto closedForm = [](const SuperQuadric& q) { return q.isSphere() || q.blockiness() == 2.0; };
+      if (!(closedForm(p.shape[i]) && closedForm(p.shape[j])) && !orientedBoxesOverlap(a, b)) return;
+      if (!had) history = ContactHistory{};
+      g = bodyContact(a, b, had ? &history.normal : nullptr);
+    }
     if (!g) return;
-    slot.touching = true;
-    slot.iterations = g->iterations;
-    const PairProperties props = pairProperties(i, j);
-    slot.result = model_.evaluate(*g, {a.centre, p.velocity[i], p.angular_velocity[i]},
-                                  {cj, p.velocity[j], p.angular_velocity[j]}, props, dt_, slot.history);
-    slot.overlap_ratio = g->overlap / std::min(p.shape[i].equivalentRadius(), p.shape[j].equivalentRadius());
+    pair_touching_[k] = 1;
+    const ContactResult r = model_.evaluate(*g, {p.position[i], p.velocity[i], p.angular_velocity[i]},
+                                            {cj, p.velocity[j], p.angular_velocity[j]}, pairProperties(i, j), dt_,
+                                            history);
+    pair_force_[k] = {r.force_on_a, r.torque_on_a, r.torque_on_b};
+    pair_diagnostic_[k] = {g->overlap / std::min(bi.equivalent_radius, bj.equivalent_radius),
+                           r.elastic_energy, g->iterations};
   });
-  std::vector<Record> records = std::move(spare_pair_records_);
-  records.clear();
+  gatherPairForces();
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    const PairSlot& s = slots[k];
-    if (!s.touching) continue;
-    const auto [i, j] = pairs_[k];
-    particles_.force[i] += s.result.force_on_a;
-    particles_.force[j] -= s.result.force_on_a;
-    particles_.torque[i] += s.result.torque_on_a;
-    particles_.torque[j] += s.result.torque_on_b;
-    records.push_back({pairKey(i, j), s.history});
+    if (!pair_touching_[k]) continue;
+    const PairDiagnostic& d = pair_diagnostic_[k];
     ++diagnostics_.pair_contacts;
-    diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, s.overlap_ratio);
-    diagnostics_.elastic_energy += s.result.elastic_energy;
-    diagnostics_.narrow_phase_iterations += s.iterations;
+    diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, d.overlap_ratio);
+    diagnostics_.elastic_energy += d.elastic_energy;
+    diagnostics_.narrow_phase_iterations += d.iterations;
   }
-  spare_pair_records_ = std::move(pair_records_);
-  pair_records_ = std::move(records);
+}
+
+void DemSolver::gatherPairForces() {
+  parallelFor(0, particles_.size(), [&](std::size_t i) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
+      const std::uint32_t k = incident_[e] >> 1;
+      if (!pair_touching_[k]) continue;
+      const PairForce& pf = pair_force_[k];
+      if (incident_[e] & 1u) {
+        f -= pf.on_a;
+        t += pf.torque_on_b;
+      } else {
+        f += pf.on_a;
+        t += pf.torque_on_a;
+      }
+    }
+    particles_.force[i] += f;
+    particles_.torque[i] += t;
+  });
 }
 
 void DemSolver::wallForces() {
@@ -473,7 +529,7 @@ DemState DemSolver::state() const {
   s.step = step_;
   s.forces_valid = forces_valid_;
   storeParticles(particles_, s);
-  s.pair_contacts = pair_records_;
+  s.pair_contacts = slots_hold_history_ ? pairRecordsOfSlots() : pair_records_;
   s.wall_contacts = wall_records_;
   for (const auto& w : planes_) {
     s.wall_names.push_back(w.name);
@@ -500,6 +556,7 @@ void DemSolver::restore(const DemState& s) {
   particles_ = std::move(p);
   pairs_built_at_.clear();
   pair_records_ = s.pair_contacts;
+  slots_hold_history_ = false;
   wall_records_ = s.wall_contacts;
   for (std::size_t w = 0; w < s.wall_names.size(); ++w) {
     if (w < planes_.size()) planes_[w].active = s.wall_active[w] != 0;

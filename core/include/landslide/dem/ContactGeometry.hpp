@@ -37,6 +37,10 @@ Vec3 supportWorld(const BodyPose& b, const Vec3& n);
 // Oriented-bounding-box overlap (separating-axis test over 15 axes) of the bodies' boxes +-semi-axes.
 bool orientedBoxesOverlap(const BodyPose& a, const BodyPose& b);
 
+// Contact of two spheres of radii ra and rb (cb already the periodic image nearest to ca): the closed
+// form, which bodyContact takes for two spheres and the DEM's pair loop calls directly.
+std::optional<ContactGeometry> sphereContact(const Vec3& ca, double ra, const Vec3& cb, double rb);
+
 // Contact of two posed bodies (b.centre already the periodic image nearest to a). `warm_normal`, if
 // given and non-zero, seeds the iteration.
 std::optional<ContactGeometry> bodyContact(const BodyPose& a, const BodyPose& b, const Vec3* warm_normal = nullptr);

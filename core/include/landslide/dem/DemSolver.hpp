@@ -2,8 +2,9 @@
 // The DEM time loop: velocity-Verlet for translation, angular momentum and unit quaternions for
 // rotation. One step is a short sequence of named parts:
 //   halfKick -> drift -> detectContacts + contactForces (pairs, walls) -> bodyForces -> halfKick -> guard
-// Pair forces are computed in parallel into per-pair slots and summed in a fixed order, so a run is
-// bitwise reproducible for a fixed thread count (and, in fact, for any).
+// Pair forces are computed in parallel into per-pair slots, and each particle sums its own in parallel
+// in the order of the pairs, so a run is bitwise reproducible for a fixed thread count (and, in fact,
+// for any).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -111,7 +112,9 @@ class DemSolver {
   void drift();
   void computeForces();
   void pairForces();
+  void gatherPairForces();
   void updateCandidatePairs();
+  std::vector<Record> pairRecordsOfSlots() const;
   void requireRoomForWall() const;
   void wallForces();
   void bodyForces();
@@ -122,12 +125,23 @@ class DemSolver {
   const ContactHistory* findHistory(const std::vector<Record>& records, std::uint64_t key) const;
 
   // Per-step scratch, kept so that a step allocates nothing once the run has warmed up.
-  struct PairSlot {
-    bool touching = false;
-    ContactResult result;
-    ContactHistory history;
-    double overlap_ratio = 0.0;
+  // Per candidate pair, aligned with pairs_, as arrays apart (the force sum reads only the flags and
+  // the forces): whether it touches (this step; at the start of a step, last step), the history it
+  // carries to the next step in place (no per-step list of records to build and search), its forces
+  // and its diagnostics.
+  struct PairForce {
+    Vec3 on_a = Vec3::Zero(), torque_on_a = Vec3::Zero(), torque_on_b = Vec3::Zero();
+  };
+  struct PairDiagnostic {
+    double overlap_ratio = 0.0, elastic_energy = 0.0;
     int iterations = 0;
+  };
+  // What the pair loop reads of a particle's shape and mass, in one small record (the shapes are
+  // 72 bytes each, and spheres need only their radius). Taken when the candidate pairs are built:
+  // shapes and masses change only through mutableParticles() and restore(), which rebuild them.
+  struct ContactBody {
+    double bounding_radius = 0.0, equivalent_radius = 0.0, mass = 0.0;
+    bool sphere = false;  // bounding_radius is then the radius
   };
   struct WallSum {
     std::vector<Record> records;
@@ -137,8 +151,17 @@ class DemSolver {
 
   DemSettings settings_;
   DemParticles particles_;
-  std::vector<PairSlot> pair_slots_;
-  std::vector<std::int32_t> pair_history_;  // per candidate pair: its record of the last step, or -1
+  std::vector<std::uint8_t> pair_touching_;
+  std::vector<ContactHistory> pair_history_;
+  std::vector<PairForce> pair_force_;
+  std::vector<PairDiagnostic> pair_diagnostic_;
+  std::vector<ContactBody> contact_bodies_;
+  // Where the slots do not hold the pair histories (after restore() or a change of particles),
+  // pair_records_ does, until the next candidate list takes them over.
+  bool slots_hold_history_ = false;
+  // Per particle, its candidate pairs in increasing order (k << 1, | 1 where it is the pair's second):
+  // each particle sums its own pair forces in parallel, in the order a serial loop over pairs would.
+  std::vector<std::uint32_t> incident_start_, incident_;
   std::vector<WallSum> wall_sums_;
   Domain domain_;
   ContactModel model_;
@@ -146,7 +169,7 @@ class DemSolver {
   std::vector<PlaneWall> planes_;
   std::vector<MeshWall> meshes_;
   std::vector<Record> pair_records_, wall_records_;
-  std::vector<Record> spare_pair_records_, spare_wall_records_;  // last step's, reused as buffers
+  std::vector<Record> spare_wall_records_;  // last step's, reused as a buffer
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
   mutable std::vector<double> kinetic_scratch_;  // kineticEnergy()'s per-grain terms
   std::vector<Vec3> pairs_built_at_;  // positions when pairs_ was built; empty: stale
