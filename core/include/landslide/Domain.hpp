@@ -35,7 +35,8 @@ struct Domain {
   }
   // Maps a position back into [0, width) in z.
   void wrap(Vec3& x) const {
-    if (periodic_z) x.z() -= width * std::floor(x.z() / width);
+    // Only a point that left the period pays the division and floor() (every particle, every step).
+    if (periodic_z && !(x.z() >= 0.0 && x.z() < width)) x.z() -= width * std::floor(x.z() / width);
   }
 };
 

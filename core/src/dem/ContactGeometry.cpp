@@ -163,18 +163,6 @@ bool minimise(const WorldSupport& a, const WorldSupport& b, const Vec3& d, Vec3 
 
 }  // namespace
 
-std::optional<ContactGeometry> sphereContact(const Vec3& ca, double ra, const Vec3& cb, double rb) {
-  const Vec3 d = cb - ca;
-  const double dist = d.norm();
-  const double overlap = ra + rb - dist;
-  if (overlap <= 0.0 || dist <= 0.0) return std::nullopt;
-  ContactGeometry c;
-  c.overlap = overlap;
-  c.normal = d / dist;
-  c.point = ca + (ra - 0.5 * overlap) * c.normal;
-  return c;
-}
-
 std::optional<ContactGeometry> bodyContact(const BodyPose& a, const BodyPose& b, const Vec3* warm_normal) {
   if (a.shape->isSphere() && b.shape->isSphere())
     return sphereContact(a.centre, a.shape->semiAxes().x(), b.centre, b.shape->semiAxes().x());

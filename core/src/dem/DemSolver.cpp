@@ -248,8 +248,8 @@ void DemSolver::drift() {
     if (speed > 0.0) {
       particles_.orientation[i] = (rotationOver(w, speed, dt_) * particles_.orientation[i]).normalized();
     }
-    // The angular velocity follows the new orientation (for non-spheres the inertia turned with it).
-    particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
+    // The angular velocity follows the new orientation where the inertia turned with it (not a sphere's).
+    if (!particles_.shape[i].isSphere()) particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
   });
 }
 
@@ -265,45 +265,53 @@ void DemSolver::computeForces() {
   forces_valid_ = true;
 }
 
+std::optional<ContactGeometry> DemSolver::generalContact(std::size_t i, std::size_t j, const Vec3& cj, bool had,
+                                                        ContactHistory& history) const {
+  const auto& p = particles_;
+  const BodyPose a{&p.shape[i], p.position[i], p.shape[i].isSphere() ? Mat3::Identity() : p.orientation[i].toRotationMatrix()};
+  const BodyPose b{&p.shape[j], cj, p.shape[j].isSphere() ? Mat3::Identity() : p.orientation[j].toRotationMatrix()};
+  // The box test pays only ahead of the general narrow phase (finite-difference Newton on blocky
+  // shapes); for ellipsoids the narrow phase's first evaluation rejects a separated pair as cheaply
+  // (measured on the default landslide: 12% faster without it, the same forces).
+  auto closedForm = [](const SuperQuadric& q) { return q.isSphere() || q.blockiness() == 2.0; };
+  if (!(closedForm(p.shape[i]) && closedForm(p.shape[j])) && !orientedBoxesOverlap(a, b)) return std::nullopt;
+  if (!had) history = ContactHistory{};
+  return bodyContact(a, b, had ? &history.normal : nullptr);
+}
+
 void DemSolver::pairForces() {
   updateCandidatePairs();
   const auto& p = particles_;
-  parallelForBalanced(0, pairs_.size(), [&](std::size_t k) {
-    const bool had = pair_touching_[k];  // its history is last step's contact
-    pair_touching_[k] = 0;
-    const auto [i, j] = pairs_[k];
-    const ContactBody &bi = contact_bodies_[i], &bj = contact_bodies_[j];
-    // The skin's candidates: only pairs whose bounding spheres overlap now go on (what a list built
-    // this step would hold, so the forces do not depend on the skin).
-    const Vec3 sep = domain_.separation(p.position[j], p.position[i]);
-    const double reach = bi.bounding_radius + bj.bounding_radius;
-    if (!(sep.squaredNorm() < reach * reach)) return;
-    const Vec3 cj = p.position[i] + sep;
-    ContactHistory& history = pair_history_[k];
-    std::optional<ContactGeometry> g;
-    if (bi.sphere && bj.sphere) {
-      // Spheres: the closed form, with no pose or shape to read.
-      if (!had) history = ContactHistory{};
-      g = sphereContact(p.position[i], bi.bounding_radius, cj, bj.bounding_radius);
-    } else {
-      const BodyPose a{&p.shape[i], p.position[i], bi.sphere ? Mat3::Identity() : p.orientation[i].toRotationMatrix()};
-      const BodyPose b{&p.shape[j], cj, bj.sphere ? Mat3::Identity() : p.orientation[j].toRotationMatrix()};
-      // The box test pays only ahead of the general narrow phase (finite-difference Newton on blocky
-      // shapes); for ellipsoids the narrow phase's first evaluation rejects a separated pair as cheaply
-      // (measured on the default landslide: 12% faster without it, the same forces).
-      auto closedForm = [](const SuperQuadric& q) { return q.isSphere() || q.blockiness() == 2.0; };
-      if (!(closedForm(p.shape[i]) && closedForm(p.shape[j])) && !orientedBoxesOverlap(a, b)) return;
-      if (!had) history = ContactHistory{};
-      g = bodyContact(a, b, had ? &history.normal : nullptr);
-    }
-    if (!g) return;
-    pair_touching_[k] = 1;
-    const ContactResult r = model_.evaluate(*g, {p.position[i], p.velocity[i], p.angular_velocity[i]},
-                                            {cj, p.velocity[j], p.angular_velocity[j]}, pairProperties(i, j), dt_,
-                                            history);
-    pair_force_[k] = {r.force_on_a, r.torque_on_a, r.torque_on_b};
-    pair_diagnostic_[k] = {g->overlap / std::min(bi.equivalent_radius, bj.equivalent_radius),
-                           r.elastic_energy, g->iterations};
+  // The laws as their concrete classes: the loop inlines them (ContactModel::withLaws).
+  model_.withLaws([&](const auto& normal_law, const auto& tangential_law, const auto& rolling_law) {
+    parallelForBalanced(0, pairs_.size(), [&](std::size_t k) {
+      const bool had = pair_touching_[k];  // its history is last step's contact
+      pair_touching_[k] = 0;
+      const auto [i, j] = pairs_[k];
+      const ContactBody &bi = contact_bodies_[i], &bj = contact_bodies_[j];
+      // The skin's candidates: only pairs whose bounding spheres overlap now go on (what a list built
+      // this step would hold, so the forces do not depend on the skin).
+      const Vec3 sep = domain_.separation(p.position[j], p.position[i]);
+      const double reach = bi.bounding_radius + bj.bounding_radius;
+      if (!(sep.squaredNorm() < reach * reach)) return;
+      const Vec3 cj = p.position[i] + sep;
+      ContactHistory& history = pair_history_[k];
+      const std::optional<ContactGeometry> g = [&]() -> std::optional<ContactGeometry> {
+        if (!(bi.sphere && bj.sphere)) return generalContact(i, j, cj, had, history);
+        // Spheres: the closed form, with no pose or shape to read.
+        if (!had) history = ContactHistory{};
+        return sphereContact(p.position[i], bi.bounding_radius, cj, bj.bounding_radius);
+      }();
+      if (!g) return;
+      pair_touching_[k] = 1;
+      const ContactResult r = evaluateContact(normal_law, tangential_law, rolling_law, *g,
+                                              {p.position[i], p.velocity[i], p.angular_velocity[i]},
+                                              {cj, p.velocity[j], p.angular_velocity[j]}, pairProperties(i, j), dt_,
+                                              history);
+      pair_force_[k] = {r.force_on_a, r.torque_on_a, r.torque_on_b};
+      pair_diagnostic_[k] = {g->overlap / std::min(bi.equivalent_radius, bj.equivalent_radius),
+                             r.elastic_energy, g->iterations};
+    });
   });
   gatherPairForces();
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
@@ -439,11 +447,14 @@ void DemSolver::wallForces() {
     }
     std::sort(o.records.begin(), o.records.end(), [](const Record& x, const Record& y) { return x.key < y.key; });
   });
+  parallelFor(0, n, [&](std::size_t i) {
+    particles_.force[i] += out[i].force;
+    particles_.torque[i] += out[i].torque;
+  });
   std::vector<Record> records = std::move(spare_wall_records_);
   records.clear();
   for (std::size_t i = 0; i < n; ++i) {
-    particles_.force[i] += out[i].force;
-    particles_.torque[i] += out[i].torque;
+    if (out[i].records.empty()) continue;  // adds nothing below
     diagnostics_.wall_contacts += out[i].records.size();
     diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, out[i].max_ratio);
     diagnostics_.elastic_energy += out[i].energy;

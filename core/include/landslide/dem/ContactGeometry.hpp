@@ -38,8 +38,18 @@ Vec3 supportWorld(const BodyPose& b, const Vec3& n);
 bool orientedBoxesOverlap(const BodyPose& a, const BodyPose& b);
 
 // Contact of two spheres of radii ra and rb (cb already the periodic image nearest to ca): the closed
-// form, which bodyContact takes for two spheres and the DEM's pair loop calls directly.
-std::optional<ContactGeometry> sphereContact(const Vec3& ca, double ra, const Vec3& cb, double rb);
+// form, which bodyContact takes for two spheres and the DEM's pair loop calls directly (inline there).
+inline std::optional<ContactGeometry> sphereContact(const Vec3& ca, double ra, const Vec3& cb, double rb) {
+  const Vec3 d = cb - ca;
+  const double dist = d.norm();
+  const double overlap = ra + rb - dist;
+  if (overlap <= 0.0 || dist <= 0.0) return std::nullopt;
+  ContactGeometry c;
+  c.overlap = overlap;
+  c.normal = d / dist;
+  c.point = ca + (ra - 0.5 * overlap) * c.normal;
+  return c;
+}
 
 // Contact of two posed bodies (b.centre already the periodic image nearest to a). `warm_normal`, if
 // given and non-zero, seeds the iteration.

@@ -7,6 +7,7 @@
 // for any).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -113,6 +114,10 @@ class DemSolver {
   void computeForces();
   void pairForces();
   void gatherPairForces();
+  // The contact of a candidate pair that is not two spheres (cj: j's periodic image nearest to i);
+  // resets the history where the pair did not touch last step.
+  std::optional<ContactGeometry> generalContact(std::size_t i, std::size_t j, const Vec3& cj, bool had,
+                                                ContactHistory& history) const;
   void updateCandidatePairs();
   std::vector<Record> pairRecordsOfSlots() const;
   void requireRoomForWall() const;

@@ -1,6 +1,9 @@
 #pragma once
 // Linear spring-dashpot: F = k d + 2 zeta sqrt(k m*) d', zeta calibrated to the restitution
 // coefficient of the clamped law (ContactCalibration).
+#include <algorithm>
+#include <cmath>
+
 #include "landslide/dem/NormalContactLaw.hpp"
 
 namespace landslide::dem {
@@ -12,11 +15,19 @@ class LinearSpringDashpotLaw final : public NormalContactLaw {
   double force(double overlap, double overlap_rate, const PairProperties& p) const override;
   double stiffness(double, const PairProperties&) const override { return k_; }
   double elasticEnergy(double overlap, const PairProperties&) const override { return 0.5 * k_ * overlap * overlap; }
+  // The three at once, inline for the DEM pair loop (ContactModel::withLaws); the same values.
+  NormalResponse respond(double overlap, double overlap_rate, const PairProperties& p) const override {
+    return {force(overlap, overlap_rate, p), k_, 0.5 * k_ * overlap * overlap};
+  }
   double collisionTime(const PairProperties& p, double impact_speed) const override;
   double dampingRatio() const { return zeta_; }
 
  private:
   double k_, zeta_;
 };
+
+inline double LinearSpringDashpotLaw::force(double d, double rate, const PairProperties& p) const {
+  return std::max(0.0, k_ * d + 2.0 * zeta_ * std::sqrt(k_ * p.effective_mass) * rate);
+}
 
 }  // namespace landslide::dem

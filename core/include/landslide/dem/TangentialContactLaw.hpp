@@ -2,6 +2,7 @@
 // Tangential contact laws, selected by name ("linear", "mindlin"): an elastic spring on the tangential
 // displacement since the contact began (the contact's history), a dashpot, and the Coulomb limit
 // |F_t| <= mu F_n, where the spring slips back to the limit.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,5 +54,46 @@ class MindlinTangentialLaw final : public TangentialContactLaw {
  private:
   double beta_;
 };
+
+// Inline, as the laws' force below: the DEM pair loop calls them on the concrete law
+// (ContactModel::withLaws).
+inline Vec3 TangentialContactLaw::coulombSpring(double kt, double damping, double mu, double fn, const Vec3& vt,
+                                                const Vec3& n, double dt, Vec3& spring) {
+  // Squared lengths, and one square root where there were three: this runs for every contact of a
+  // step, and the roots' latency was a fifth of a dense bed's step (perf). The spring keeps its length
+  // when it is turned into the new tangent plane.
+  const double len2 = spring.squaredNorm();
+  if (len2 > 0.0) {
+    spring -= spring.dot(n) * n;
+    const double l2 = spring.squaredNorm();
+    spring = l2 > 0.0 ? Vec3(spring * std::sqrt(len2 / l2)) : Vec3::Zero();
+  }
+  spring += vt * dt;
+  Vec3 ft = -kt * spring - damping * vt;
+  const double limit = mu * fn;
+  const double f2 = ft.squaredNorm();
+  if (f2 > limit * limit) {
+    const double f = std::sqrt(f2);
+    ft *= f > 0.0 ? limit / f : 0.0;
+    // The spring slips so that its elastic part alone is at the limit.
+    spring = kt > 0.0 ? Vec3(-(ft + damping * vt) / kt) : Vec3::Zero();
+    const double elastic = spring.norm() * kt;
+    if (kt > 0.0 && elastic > limit) spring *= limit / elastic;
+  }
+  return ft;
+}
+
+inline Vec3 LinearTangentialLaw::force(const Vec3& vt, const Vec3& n, double fn, double, double kn,
+                                       const PairProperties& p, double dt, Vec3& spring) const {
+  const double kt = ratio_ * kn;
+  return coulombSpring(kt, 2.0 * zeta_ * std::sqrt(kt * p.effective_mass), p.friction, fn, vt, n, dt, spring);
+}
+
+inline Vec3 MindlinTangentialLaw::force(const Vec3& vt, const Vec3& n, double fn, double overlap, double,
+                                        const PairProperties& p, double dt, Vec3& spring) const {
+  const double kt = 8.0 * p.effective_shear_modulus * std::sqrt(p.effective_radius * overlap);
+  const double damping = 2.0 * std::sqrt(5.0 / 6.0) * beta_ * std::sqrt(kt * p.effective_mass);
+  return coulombSpring(kt, damping, p.friction, fn, vt, n, dt, spring);
+}
 
 }  // namespace landslide::dem
