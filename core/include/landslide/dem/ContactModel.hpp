@@ -68,7 +68,7 @@ class ContactModel {
   ContactResult evaluate(const ContactGeometry& g, const BodyMotion& a, const BodyMotion& b, const PairProperties& p,
                          double dt, ContactHistory& history) const;
   // Calls f(normal, tangential, rolling) with the three laws as their concrete classes, so that a loop
-  // written in f inlines them (the DEM pair loop: a fifth faster). Any law not listed here comes with
+  // written in f inlines them (the DEM pair loop). Any law not listed here comes with
   // the other two as base classes, with the same values.
   template <class F>
   void withLaws(F&& f) const;
