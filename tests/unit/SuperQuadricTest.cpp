@@ -7,6 +7,7 @@
 #include <random>
 
 #include "landslide/dem/ContactGeometry.hpp"
+#include "landslide/dem/CubeRoot.hpp"
 #include "landslide/dem/SuperQuadric.hpp"
 
 using namespace landslide;
@@ -101,4 +102,25 @@ TEST(SuperQuadric, RestingHeightOnFaceAndCornerFromThePlaneContact) {
   const auto c = planeContact(resting, Vec3::Zero(), Vec3::UnitY());
   ASSERT_TRUE(c.has_value());
   EXPECT_NEAR(c->overlap, 0.001 * a, 1e-12);
+}
+
+// The n = 4 support function's cube root: y^3 = x to rounding (the reference is the definition, not
+// libm) over the whole range of normal doubles, perfect cubes to an ulp, and libm's answer where it
+// hands over (zero, subnormals, negatives).
+TEST(SuperQuadric, CubeRootCubesBackToItsArgumentToRounding) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> exponent(-307.0, 307.0), unit(0.0, 1.0);
+  double worst = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = i % 2 ? std::pow(10.0, exponent(rng)) : unit(rng) + 1e-300;
+    const double y = cubeRoot(x);
+    // y carries a relative error e, y^3 carries 3e (plus the cubing's rounding).
+    worst = std::max(worst, std::abs(y * y * y - x) / x / 3.0);
+  }
+  EXPECT_LT(worst, 4.0 * std::ldexp(1.0, -52));
+  for (double c : {1.0, 2.0, 3.0, 10.0, 0.5})
+    EXPECT_NEAR(cubeRoot(c * c * c), c, 2.0 * std::ldexp(c, -52));
+  EXPECT_LE(std::abs(cubeRoot(0.0)), 1e-300);
+  EXPECT_NEAR(cubeRoot(-8.0), -2.0, 1e-15);
+  EXPECT_NEAR(cubeRoot(1e-310), std::cbrt(1e-310), 1e-120);
 }

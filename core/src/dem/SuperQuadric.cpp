@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "landslide/dem/CubeRoot.hpp"
+
 namespace landslide::dem {
 
 namespace {
@@ -95,7 +97,7 @@ Vec3 SuperQuadric::support(const Vec3& d) const {
   if (n_ == 4.0) {  // the common blockiness, without pow: u = cbrt(a|d|), sum u^4
     double sum = 0.0;
     for (int i = 0; i < 3; ++i) {
-      u[i] = std::cbrt(ad[i]);
+      u[i] = cubeRoot(ad[i]);
       sum += (u[i] * u[i]) * (u[i] * u[i]);
     }
     const double scale = 1.0 / std::sqrt(std::sqrt(sum));
