@@ -154,14 +154,19 @@ void DemSolver::updateCandidatePairs() {
   broad_phase_.candidatePairs(particles_, domain_, pairs_, pairs_skin_);
   pairs_built_at_ = x;
   ++pair_rebuilds_;
+  if (pairs_.size() >= (std::size_t(1) << 31))
+    throw std::invalid_argument("a DEM scene may have at most 2^31 candidate pairs; it has " +
+                                std::to_string(pairs_.size()));
   contact_bodies_.resize(particles_.size());
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const SuperQuadric& q = particles_.shape[i];
     contact_bodies_[i] = {q.boundingRadius(), q.equivalentRadius(), particles_.mass[i], q.isSphere()};
   }
-  if (pairs_.size() >= (std::size_t(1) << 31))
-    throw std::invalid_argument("a DEM scene may have at most 2^31 candidate pairs; it has " +
-                                std::to_string(pairs_.size()));
+  adoptPairHistories();
+  buildIncidence();
+}
+
+void DemSolver::adoptPairHistories() {
   // The histories go over to the new candidates by one merge of the two key-sorted lists (the
   // candidates are sorted by (i, j), and the records were written in that order).
   pair_touching_.resize(pairs_.size());
@@ -177,6 +182,9 @@ void DemSolver::updateCandidatePairs() {
   }
   pair_records_.clear();
   slots_hold_history_ = true;
+}
+
+void DemSolver::buildIncidence() {
   const std::size_t n = particles_.size();
   incident_start_.assign(n + 1, 0);
   for (const auto& [i, j] : pairs_) {
@@ -265,8 +273,8 @@ void DemSolver::computeForces() {
   forces_valid_ = true;
 }
 
-std::optional<ContactGeometry> DemSolver::generalContact(std::size_t i, std::size_t j, const Vec3& cj, bool had,
-                                                        ContactHistory& history) const {
+std::optional<ContactGeometry> DemSolver::generalContact(std::size_t i, std::size_t j, const Vec3& cj,
+                                                        const Vec3* warm_normal) const {
   const auto& p = particles_;
   const BodyPose a{&p.shape[i], p.position[i], p.shape[i].isSphere() ? Mat3::Identity() : p.orientation[i].toRotationMatrix()};
   const BodyPose b{&p.shape[j], cj, p.shape[j].isSphere() ? Mat3::Identity() : p.orientation[j].toRotationMatrix()};
@@ -275,8 +283,7 @@ std::optional<ContactGeometry> DemSolver::generalContact(std::size_t i, std::siz
   // (measured on the default landslide: 12% faster without it, the same forces).
   auto closedForm = [](const SuperQuadric& q) { return q.isSphere() || q.blockiness() == 2.0; };
   if (!(closedForm(p.shape[i]) && closedForm(p.shape[j])) && !orientedBoxesOverlap(a, b)) return std::nullopt;
-  if (!had) history = ContactHistory{};
-  return bodyContact(a, b, had ? &history.normal : nullptr);
+  return bodyContact(a, b, warm_normal);
 }
 
 void DemSolver::pairForces() {
@@ -296,12 +303,11 @@ void DemSolver::pairForces() {
       if (!(sep.squaredNorm() < reach * reach)) return;
       const Vec3 cj = p.position[i] + sep;
       ContactHistory& history = pair_history_[k];
-      const std::optional<ContactGeometry> g = [&]() -> std::optional<ContactGeometry> {
-        if (!(bi.sphere && bj.sphere)) return generalContact(i, j, cj, had, history);
-        // Spheres: the closed form, with no pose or shape to read.
-        if (!had) history = ContactHistory{};
-        return sphereContact(p.position[i], bi.bounding_radius, cj, bj.bounding_radius);
-      }();
+      if (!had) history = ContactHistory{};  // a new contact starts with no history
+      // Spheres: the closed form, with no pose or shape to read.
+      const std::optional<ContactGeometry> g =
+          bi.sphere && bj.sphere ? sphereContact(p.position[i], bi.bounding_radius, cj, bj.bounding_radius)
+                                 : generalContact(i, j, cj, had ? &history.normal : nullptr);
       if (!g) return;
       pair_touching_[k] = 1;
       const ContactResult r = evaluateContact(normal_law, tangential_law, rolling_law, *g,

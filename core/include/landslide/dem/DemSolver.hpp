@@ -114,10 +114,13 @@ class DemSolver {
   void computeForces();
   void pairForces();
   void gatherPairForces();
-  // The contact of a candidate pair that is not two spheres (cj: j's periodic image nearest to i);
-  // resets the history where the pair did not touch last step.
-  std::optional<ContactGeometry> generalContact(std::size_t i, std::size_t j, const Vec3& cj, bool had,
-                                                ContactHistory& history) const;
+  // The contact of a candidate pair that is not two spheres (cj: j's periodic image nearest to i;
+  // warm_normal: last step's normal, or null).
+  std::optional<ContactGeometry> generalContact(std::size_t i, std::size_t j, const Vec3& cj,
+                                                const Vec3* warm_normal) const;
+  // After a rebuild of the candidate pairs: their histories from the records, and each particle's pairs.
+  void adoptPairHistories();
+  void buildIncidence();
   void updateCandidatePairs();
   std::vector<Record> pairRecordsOfSlots() const;
   void requireRoomForWall() const;
