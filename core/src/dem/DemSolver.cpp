@@ -271,14 +271,10 @@ void DemSolver::drift() {
 }
 
 void DemSolver::computeForces() {
-  parallelFor(0, particles_.size(), [&](std::size_t i) {
-    particles_.force[i].setZero();
-    particles_.torque[i].setZero();
-  });
   diagnostics_ = DemDiagnostics{};
   pairForces();
   wallForces();
-  bodyForces();
+  sumForces();
   forces_valid_ = true;
 }
 
@@ -327,7 +323,6 @@ void DemSolver::pairForces() {
                              r.elastic_energy, g->iterations};
     });
   });
-  gatherPairForces();
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (!pair_touching_[k]) continue;
     const PairDiagnostic& d = pair_diagnostic_[k];
@@ -338,7 +333,10 @@ void DemSolver::pairForces() {
   }
 }
 
-void DemSolver::gatherPairForces() {
+void DemSolver::sumForces() {
+  // One pass over the grains: each sums its pair forces in pair order, then its walls', then its weight
+  // (one pass where zeroing, pairs, walls and gravity took four).
+  const Vec3 g = settings_.gravity;
   parallelFor(0, particles_.size(), [&](std::size_t i) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
@@ -353,8 +351,9 @@ void DemSolver::gatherPairForces() {
         t += pf.torque_on_a;
       }
     }
-    particles_.force[i] += f;
-    particles_.torque[i] += t;
+    const WallSum& w = wall_sums_[i];
+    particles_.force[i] = f + w.force + particles_.mass[i] * g;
+    particles_.torque[i] = t + w.torque;
   });
 }
 
@@ -364,8 +363,21 @@ void DemSolver::wallForces() {
   auto& out = wall_sums_;
   const auto& p = particles_;
   parallelForBalanced(0, n, [&](std::size_t i) {
+    WallSum& o = out[i];
+    o.records.clear();
+    o.force.setZero();
+    o.torque.setZero();
+    o.max_ratio = 0.0;
+    o.energy = 0.0;
+    const double reach = contact_bodies_[i].bounding_radius;
+    // Most grains are near no wall: they leave here, before the pose and the scratch (a tenth of a
+    // dense bed's step went to the grains that touch none).
+    bool near_wall = false;
+    for (std::size_t w = 0; w < planes_.size() && !near_wall; ++w)
+      near_wall = planes_[w].active && (p.position[i] - planes_[w].point).dot(planes_[w].normal) <= reach;
+    for (std::size_t m = 0; m < meshes_.size() && !near_wall; ++m) near_wall = meshes_[m].active;
+    if (!near_wall) return;
     const BodyPose a = poseOf(p, i, p.position[i]);
-    const double reach = p.shape[i].boundingRadius();
     // Scratch per thread: no allocation per particle and step.
     thread_local std::vector<WallHit> hits;
     thread_local std::vector<int> near;
@@ -420,12 +432,6 @@ void DemSolver::wallForces() {
         if (!covered) hits.push_back(e);
       }
     }
-    WallSum& o = out[i];
-    o.records.clear();
-    o.force.setZero();
-    o.torque.setZero();
-    o.max_ratio = 0.0;
-    o.energy = 0.0;
     const PairProperties props = wallProperties(i);
     const BodyMotion wall{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
     for (const WallHit& h : hits) {
@@ -461,10 +467,6 @@ void DemSolver::wallForces() {
     }
     std::sort(o.records.begin(), o.records.end(), [](const Record& x, const Record& y) { return x.key < y.key; });
   });
-  parallelFor(0, n, [&](std::size_t i) {
-    particles_.force[i] += out[i].force;
-    particles_.torque[i] += out[i].torque;
-  });
   std::vector<Record> records = std::move(spare_wall_records_);
   records.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -476,11 +478,6 @@ void DemSolver::wallForces() {
   }
   spare_wall_records_ = std::move(wall_records_);
   wall_records_ = std::move(records);
-}
-
-void DemSolver::bodyForces() {
-  parallelFor(0, particles_.size(),
-              [&](std::size_t i) { particles_.force[i] += particles_.mass[i] * settings_.gravity; });
 }
 
 void DemSolver::guard() const {

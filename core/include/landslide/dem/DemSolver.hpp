@@ -1,7 +1,7 @@
 #pragma once
 // The DEM time loop: velocity-Verlet for translation, angular momentum and unit quaternions for
 // rotation. One step is a short sequence of named parts:
-//   halfKick -> drift -> detectContacts + contactForces (pairs, walls) -> bodyForces -> halfKick -> guard
+//   halfKick -> drift -> pairForces -> wallForces -> sumForces (pairs, walls, gravity) -> halfKick -> guard
 // Pair forces are computed in parallel into per-pair slots, and each particle sums its own in parallel
 // in the order of the pairs, so a run is bitwise reproducible for a fixed thread count (and, in fact,
 // for any).
@@ -115,7 +115,8 @@ class DemSolver {
   void drift();
   void computeForces();
   void pairForces();
-  void gatherPairForces();
+  // Each grain's force and torque: its pair forces, its walls', its weight.
+  void sumForces();
   // The contact of a candidate pair that is not two spheres (cj: j's periodic image nearest to i;
   // warm_normal: last step's normal, or null).
   std::optional<ContactGeometry> generalContact(std::size_t i, std::size_t j, const Vec3& cj,
@@ -127,7 +128,6 @@ class DemSolver {
   std::vector<Record> pairRecordsOfSlots() const;
   void requireRoomForWall() const;
   void wallForces();
-  void bodyForces();
   void guard() const;
   void updateRest();
   PairProperties pairProperties(std::size_t i, std::size_t j) const;
