@@ -29,6 +29,20 @@ void parallelForBalanced(std::size_t begin, std::size_t end, Body&& body) {
   for (long long i = b; i < e; ++i) body(static_cast<std::size_t>(i));
 }
 
+// [begin, end) in blocks of `block` indices, fixed whatever the thread count, handed out as threads come
+// free: body(b, lo, hi) runs block b over [lo, hi). A body may sum within its block, in index order, into
+// the block's own slot: summed over the blocks in order, such a reduction does not depend on the thread
+// count or on timing (the DEM pair loop's diagnostics).
+template <class Body>
+void parallelBlocks(std::size_t begin, std::size_t end, std::size_t block, Body&& body) {
+  const long long blocks = static_cast<long long>((end - begin + block - 1) / block);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long long b = 0; b < blocks; ++b) {
+    const std::size_t lo = begin + static_cast<std::size_t>(b) * block;
+    body(static_cast<std::size_t>(b), lo, std::min(end, lo + block));
+  }
+}
+
 // The first index in [begin, end) where `fails` holds, or end: found in parallel (a min-reduction), the
 // index a serial scan would give. For the per-step guards, which scan every particle.
 template <class Pred>

@@ -181,7 +181,6 @@ void DemSolver::adoptPairHistories() {
   pair_touching_.resize(pairs_.size());
   pair_history_.resize(pairs_.size());
   pair_force_.resize(pairs_.size());
-  pair_diagnostic_.resize(pairs_.size());
   for (std::size_t k = 0, r = 0; k < pairs_.size(); ++k) {
     const std::uint64_t key = pairKey(pairs_[k].first, pairs_[k].second);
     while (r < pair_records_.size() && pair_records_[r].key < key) ++r;
@@ -293,43 +292,53 @@ std::optional<ContactGeometry> DemSolver::generalContact(std::size_t i, std::siz
 void DemSolver::pairForces() {
   updateCandidatePairs();
   const auto& p = particles_;
+  // Blocks of pairs, each with its own diagnostics summed in pair order: the totals do not depend on
+  // the thread count (the block size depends only on the pair count), and no per-pair diagnostics are
+  // stored and read again. About 128 blocks, for the threads to balance the contacts' uneven cost.
+  const std::size_t block = std::clamp<std::size_t>(pairs_.size() / 128, 64, 2048);
+  pair_block_diagnostics_.assign((pairs_.size() + block - 1) / block, DemDiagnostics{});
   // The laws as their concrete classes: the loop inlines them (ContactModel::withLaws).
   model_.withLaws([&](const auto& normal_law, const auto& tangential_law, const auto& rolling_law) {
-    parallelForBalanced(0, pairs_.size(), [&](std::size_t k) {
-      const bool had = pair_touching_[k];  // its history is last step's contact
-      pair_touching_[k] = 0;
-      const auto [i, j] = pairs_[k];
-      const ContactBody &bi = contact_bodies_[i], &bj = contact_bodies_[j];
-      // The skin's candidates: only pairs whose bounding spheres overlap now go on (what a list built
-      // this step would hold, so the forces do not depend on the skin).
-      const Vec3 sep = domain_.separation(p.position[j], p.position[i]);
-      const double reach = bi.bounding_radius + bj.bounding_radius;
-      if (!(sep.squaredNorm() < reach * reach)) return;
-      const Vec3 cj = p.position[i] + sep;
-      ContactHistory& history = pair_history_[k];
-      if (!had) history = ContactHistory{};  // a new contact starts with no history
-      // Spheres: the closed form, with no pose or shape to read.
-      const std::optional<ContactGeometry> g =
-          bi.sphere && bj.sphere ? sphereContact(p.position[i], bi.bounding_radius, cj, bj.bounding_radius)
-                                 : generalContact(i, j, cj, had ? &history.normal : nullptr);
-      if (!g) return;
-      pair_touching_[k] = 1;
-      const ContactResult r = evaluateContact(normal_law, tangential_law, rolling_law, *g,
-                                              {p.position[i], p.velocity[i], p.angular_velocity[i]},
-                                              {cj, p.velocity[j], p.angular_velocity[j]}, pairProperties(i, j), dt_,
-                                              history);
-      pair_force_[k] = {r.force_on_a, r.torque_on_a, r.torque_on_b};
-      pair_diagnostic_[k] = {g->overlap / std::min(bi.equivalent_radius, bj.equivalent_radius),
-                             r.elastic_energy, g->iterations};
+    parallelBlocks(0, pairs_.size(), block, [&](std::size_t b, std::size_t lo, std::size_t hi) {
+      DemDiagnostics sum;
+      for (std::size_t k = lo; k < hi; ++k) {
+        const bool had = pair_touching_[k];  // its history is last step's contact
+        pair_touching_[k] = 0;
+        const auto [i, j] = pairs_[k];
+        const ContactBody &bi = contact_bodies_[i], &bj = contact_bodies_[j];
+        // The skin's candidates: only pairs whose bounding spheres overlap now go on (what a list built
+        // this step would hold, so the forces do not depend on the skin).
+        const Vec3 sep = domain_.separation(p.position[j], p.position[i]);
+        const double reach = bi.bounding_radius + bj.bounding_radius;
+        if (!(sep.squaredNorm() < reach * reach)) continue;
+        const Vec3 cj = p.position[i] + sep;
+        ContactHistory& history = pair_history_[k];
+        if (!had) history = ContactHistory{};  // a new contact starts with no history
+        // Spheres: the closed form, with no pose or shape to read.
+        const std::optional<ContactGeometry> g =
+            bi.sphere && bj.sphere ? sphereContact(p.position[i], bi.bounding_radius, cj, bj.bounding_radius)
+                                   : generalContact(i, j, cj, had ? &history.normal : nullptr);
+        if (!g) continue;
+        pair_touching_[k] = 1;
+        const ContactResult r = evaluateContact(normal_law, tangential_law, rolling_law, *g,
+                                                {p.position[i], p.velocity[i], p.angular_velocity[i]},
+                                                {cj, p.velocity[j], p.angular_velocity[j]}, pairProperties(i, j),
+                                                dt_, history);
+        pair_force_[k] = {r.force_on_a, r.torque_on_a, r.torque_on_b};
+        ++sum.pair_contacts;
+        sum.max_overlap_ratio = std::max(sum.max_overlap_ratio,
+                                         g->overlap / std::min(bi.equivalent_radius, bj.equivalent_radius));
+        sum.elastic_energy += r.elastic_energy;
+        sum.narrow_phase_iterations += g->iterations;
+      }
+      pair_block_diagnostics_[b] = sum;
     });
   });
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    if (!pair_touching_[k]) continue;
-    const PairDiagnostic& d = pair_diagnostic_[k];
-    ++diagnostics_.pair_contacts;
-    diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, d.overlap_ratio);
+  for (const DemDiagnostics& d : pair_block_diagnostics_) {
+    diagnostics_.pair_contacts += d.pair_contacts;
+    diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, d.max_overlap_ratio);
     diagnostics_.elastic_energy += d.elastic_energy;
-    diagnostics_.narrow_phase_iterations += d.iterations;
+    diagnostics_.narrow_phase_iterations += d.narrow_phase_iterations;
   }
 }
 

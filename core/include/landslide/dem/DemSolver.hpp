@@ -137,14 +137,9 @@ class DemSolver {
   // Per-step scratch, kept so that a step allocates nothing once the run has warmed up.
   // Per candidate pair, aligned with pairs_, as arrays apart (the force sum reads only the flags and
   // the forces): whether it touches (this step; at the start of a step, last step), the history it
-  // carries to the next step in place (no per-step list of records to build and search), its forces
-  // and its diagnostics.
+  // carries to the next step in place (no per-step list of records to build and search) and its forces.
   struct PairForce {
     Vec3 on_a = Vec3::Zero(), torque_on_a = Vec3::Zero(), torque_on_b = Vec3::Zero();
-  };
-  struct PairDiagnostic {
-    double overlap_ratio = 0.0, elastic_energy = 0.0;
-    int iterations = 0;
   };
   // What the pair loop reads of a particle's shape and mass, in one small record (the shapes are
   // 72 bytes each, and spheres need only their radius). Taken when the candidate pairs are built:
@@ -164,7 +159,7 @@ class DemSolver {
   std::vector<std::uint8_t> pair_touching_;
   std::vector<ContactHistory> pair_history_;
   std::vector<PairForce> pair_force_;
-  std::vector<PairDiagnostic> pair_diagnostic_;
+  std::vector<DemDiagnostics> pair_block_diagnostics_;  // per fixed block of pairs (pairForces)
   std::vector<ContactBody> contact_bodies_;
   // Where the slots do not hold the pair histories (after restore() or a change of particles),
   // pair_records_ does, until the next candidate list takes them over.
