@@ -55,13 +55,4 @@ Mat3 DemParticles::inverseInertiaWorld(std::size_t i) const {
   return R * inertia[i].cwiseInverse().asDiagonal() * R.transpose();
 }
 
-Vec3 DemParticles::angularVelocityFromMomentum(std::size_t i) const {
-  if (shape[i].isSphere()) return angular_momentum[i] / inertia[i].x();
-  return inverseInertiaWorld(i) * angular_momentum[i];
-}
-
-double DemParticles::kineticEnergy(std::size_t i) const {
-  return 0.5 * mass[i] * velocity[i].squaredNorm() + 0.5 * angular_velocity[i].dot(angular_momentum[i]);
-}
-
 }  // namespace landslide::dem

@@ -39,7 +39,8 @@ bool orientedBoxesOverlap(const BodyPose& a, const BodyPose& b);
 
 // Contact of two spheres of radii ra and rb (cb already the periodic image nearest to ca): the closed
 // form, which bodyContact takes for two spheres and the DEM's pair loop calls directly (inline there).
-inline std::optional<ContactGeometry> sphereContact(const Vec3& ca, double ra, const Vec3& cb, double rb) {
+[[gnu::always_inline]] inline std::optional<ContactGeometry> sphereContact(const Vec3& ca, double ra, const Vec3& cb,
+                                                                           double rb) {
   const Vec3 d = cb - ca;
   const double dist = d.norm();
   const double overlap = ra + rb - dist;

@@ -27,10 +27,16 @@ class DemParticles {
 
   // World-frame inverse inertia tensor of particle i.
   Mat3 inverseInertiaWorld(std::size_t i) const;
-  // Angular velocity from the angular momentum (world frame).
-  Vec3 angularVelocityFromMomentum(std::size_t i) const;
+  // Angular velocity from the angular momentum (world frame). Inline, with kineticEnergy: every grain
+  // calls them twice a step.
+  Vec3 angularVelocityFromMomentum(std::size_t i) const {
+    if (shape[i].isSphere()) return angular_momentum[i] / inertia[i].x();
+    return inverseInertiaWorld(i) * angular_momentum[i];
+  }
 
-  double kineticEnergy(std::size_t i) const;
+  double kineticEnergy(std::size_t i) const {
+    return 0.5 * mass[i] * velocity[i].squaredNorm() + 0.5 * angular_velocity[i].dot(angular_momentum[i]);
+  }
 
   std::vector<std::int64_t> id;
   std::vector<SuperQuadric> shape;
