@@ -61,25 +61,28 @@ inline Vec3 TangentialContactLaw::coulombSpring(double kt, double damping, doubl
                                                 const Vec3& n, double dt, Vec3& spring) {
   // Squared lengths, and one square root where there were three: this runs for every contact of a
   // step, and the roots' latency was a fifth of a dense bed's step (perf). The spring keeps its length
-  // when it is turned into the new tangent plane.
-  const double len2 = spring.squaredNorm();
+  // when it is turned into the new tangent plane. The spring is worked on as a local copy and stored
+  // once: through the reference (which might alias vt or n) every step was a store and a reload.
+  Vec3 s = spring;
+  const double len2 = s.squaredNorm();
   if (len2 > 0.0) {
-    spring -= spring.dot(n) * n;
-    const double l2 = spring.squaredNorm();
-    spring = l2 > 0.0 ? Vec3(spring * std::sqrt(len2 / l2)) : Vec3::Zero();
+    s -= s.dot(n) * n;
+    const double l2 = s.squaredNorm();
+    s = l2 > 0.0 ? Vec3(s * std::sqrt(len2 / l2)) : Vec3::Zero();
   }
-  spring += vt * dt;
-  Vec3 ft = -kt * spring - damping * vt;
+  s += vt * dt;
+  Vec3 ft = -kt * s - damping * vt;
   const double limit = mu * fn;
   const double f2 = ft.squaredNorm();
   if (f2 > limit * limit) {
     const double f = std::sqrt(f2);
     ft *= f > 0.0 ? limit / f : 0.0;
     // The spring slips so that its elastic part alone is at the limit.
-    spring = kt > 0.0 ? Vec3(-(ft + damping * vt) / kt) : Vec3::Zero();
-    const double elastic = spring.norm() * kt;
-    if (kt > 0.0 && elastic > limit) spring *= limit / elastic;
+    s = kt > 0.0 ? Vec3(-(ft + damping * vt) / kt) : Vec3::Zero();
+    const double elastic = s.norm() * kt;
+    if (kt > 0.0 && elastic > limit) s *= limit / elastic;
   }
+  spring = s;
   return ft;
 }
 
