@@ -45,7 +45,7 @@ target_include_directories(landslide_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 # CGAL (header-only; exact predicates over GMP) for the polygon geometry of the hand-over.
 find_package(CGAL REQUIRED)
 target_link_libraries(landslide_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE CGAL::CGAL)
-target_compile_options(landslide_core PRIVATE -Wall -Wextra)
+target_compile_options(landslide_core PRIVATE -Wall -Wextra -fno-math-errno)
 
 # HDF5 checkpoint I/O, apart from the physics. Linked against the HDF5 that the VTK in use links
 # (OpenMPI's with ParaView's VTK), so one process never holds two HDF5 libraries.
