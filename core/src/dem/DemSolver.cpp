@@ -261,11 +261,15 @@ void DemSolver::drift() {
     domain_.wrap(particles_.position[i]);
     const Vec3 w = particles_.angular_velocity[i];
     const double speed = w.norm();
+    const bool sphere = particles_.shape[i].isSphere();
     if (speed > 0.0) {
-      particles_.orientation[i] = (rotationOver(w, speed, dt_) * particles_.orientation[i]).normalized();
+      // Renormalised where the shape turns with it; a sphere's orientation is only shown (nothing of its
+      // motion reads it), and a product of unit quaternions drifts from unit length by rounding alone.
+      const Quat q = rotationOver(w, speed, dt_) * particles_.orientation[i];
+      particles_.orientation[i] = sphere ? q : q.normalized();
     }
     // The angular velocity follows the new orientation where the inertia turned with it (not a sphere's).
-    if (!particles_.shape[i].isSphere()) particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
+    if (!sphere) particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
   });
 }
 
