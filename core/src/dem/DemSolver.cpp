@@ -370,6 +370,102 @@ void DemSolver::sumForces() {
   });
 }
 
+// Grain i's contacts with the walls within `reach` of it, into o (the heavy part of the wall loop, apart
+// from it so that the loop over the grains stays small: called per grain, this body's frame was a
+// tenth of the wall loop's cost for the grains near no wall).
+void DemSolver::wallContacts(std::size_t i, double reach, WallSum& o) const {
+  const auto& p = particles_;
+  const BodyPose a = poseOf(p, i, p.position[i]);
+  // Scratch per thread: no allocation per particle and step.
+  thread_local std::vector<WallHit> hits;
+  thread_local std::vector<int> near;
+  thread_local std::vector<WallHit> edges;
+  hits.clear();
+  for (std::size_t w = 0; w < planes_.size(); ++w) {
+    if (!planes_[w].active) continue;
+    if ((p.position[i] - planes_[w].point).dot(planes_[w].normal) > reach) continue;
+    if (auto g = planeContact(a, planes_[w].point, planes_[w].normal))
+      hits.push_back({wallKey(i, w, 0), *g, true, planes_[w].normal, planes_[w].normal.dot(planes_[w].point),
+                      Vec3::Zero(), Vec3::Zero(), planes_[w].interaction ? &*planes_[w].interaction : nullptr});
+  }
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    if (!meshes_[m].active) continue;
+    // In the mesh's own frame: the particle shifted back by the mesh's offset.
+    const MeshWall& mw = meshes_[m];
+    const BodyPose local{a.shape, a.centre - mw.offset, a.rotation};
+    mw.mesh.query(local.centre, reach, near);
+    const std::size_t first = hits.size();
+    edges.clear();
+    for (int t : near) {
+      const Triangle& tri = mw.mesh.triangles()[t];
+      const auto c = triangleContact(local, tri);
+      if (!c) continue;
+      const WallInteraction* own = !mw.triangle_interaction.empty() ? &mw.triangle_interaction[t]
+                                   : mw.interaction                 ? &*mw.interaction
+                                                                    : nullptr;
+      WallHit h{wallKey(i, planes_.size() + m, t), c->geometry, c->face, tri.normal, tri.normal.dot(tri.v0),
+                mw.offset, mw.velocity, own};
+      if (!c->face) {
+        edges.push_back(h);
+        continue;
+      }
+      // One contact per plane of a flat region: a deepest point on a shared edge belongs to both.
+      bool duplicate = false;
+      for (std::size_t k = first; k < hits.size() && !duplicate; ++k)
+        duplicate = hits[k].plane_normal.dot(h.plane_normal) > 1.0 - 1e-9 &&
+                    std::abs(hits[k].plane_offset - h.plane_offset) < 1e-9 * reach;
+      if (!duplicate) hits.push_back(h);
+    }
+    // Edge and vertex contacts count only where no face of this mesh already holds the same
+    // point, and once per point (two triangles share an edge).
+    const std::size_t faces_end = hits.size();
+    for (const WallHit& e : edges) {
+      const Vec3 q = e.geometry.point + 0.5 * e.geometry.overlap * e.geometry.normal;
+      bool covered = false;
+      for (std::size_t k = first; k < faces_end && !covered; ++k)
+        covered = std::abs(hits[k].plane_normal.dot(q) - hits[k].plane_offset) < 1e-9 * reach;
+      for (std::size_t k = faces_end; k < hits.size() && !covered; ++k)
+        covered = (hits[k].geometry.point + 0.5 * hits[k].geometry.overlap * hits[k].geometry.normal - q).norm() <
+                  1e-9 * reach;
+      if (!covered) hits.push_back(e);
+    }
+  }
+  const PairProperties props = wallProperties(i);
+  const BodyMotion wall{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  for (const WallHit& h : hits) {
+    ContactHistory history;
+    if (const ContactHistory* old = findHistory(wall_records_, h.key)) {
+      history = *old;
+    } else {
+      // A particle rolling over a mesh moves from triangle to triangle: keep the history of its
+      // contact with the same wall along (nearly) the same normal.
+      const std::uint64_t lo = h.key & ~((std::uint64_t(1) << 24) - 1), hi = lo + (std::uint64_t(1) << 24);
+      auto it = std::lower_bound(wall_records_.begin(), wall_records_.end(), lo,
+                                 [](const Record& r, std::uint64_t k) { return r.key < k; });
+      for (; it != wall_records_.end() && it->key < hi; ++it)
+        if (it->history.normal.dot(h.geometry.normal) > 0.99) {
+          history = it->history;
+          break;
+        }
+    }
+    ContactGeometry geometry = h.geometry;
+    geometry.point += h.shift;
+    BodyMotion wall_at = wall;
+    wall_at.centre = geometry.point;
+    wall_at.velocity = h.velocity;
+    PairProperties pair = props;
+    if (h.interaction) pair.friction = h.interaction->friction, pair.rolling_friction = h.interaction->rolling_friction;
+    const ContactResult r = model_.evaluate(geometry, {p.position[i], p.velocity[i], p.angular_velocity[i]},
+                                            wall_at, pair, dt_, history);
+    o.force += r.force_on_a;
+    o.torque += r.torque_on_a;
+    o.records.push_back({h.key, history});
+    o.max_ratio = std::max(o.max_ratio, h.geometry.overlap / p.shape[i].equivalentRadius());
+    o.energy += r.elastic_energy;
+  }
+  std::sort(o.records.begin(), o.records.end(), [](const Record& x, const Record& y) { return x.key < y.key; });
+}
+
 void DemSolver::wallForces() {
   const std::size_t n = particles_.size();
   wall_sums_.resize(n);
@@ -390,95 +486,7 @@ void DemSolver::wallForces() {
       near_wall = planes_[w].active && (p.position[i] - planes_[w].point).dot(planes_[w].normal) <= reach;
     for (std::size_t m = 0; m < meshes_.size() && !near_wall; ++m) near_wall = meshes_[m].active;
     if (!near_wall) return;
-    const BodyPose a = poseOf(p, i, p.position[i]);
-    // Scratch per thread: no allocation per particle and step.
-    thread_local std::vector<WallHit> hits;
-    thread_local std::vector<int> near;
-    thread_local std::vector<WallHit> edges;
-    hits.clear();
-    for (std::size_t w = 0; w < planes_.size(); ++w) {
-      if (!planes_[w].active) continue;
-      if ((p.position[i] - planes_[w].point).dot(planes_[w].normal) > reach) continue;
-      if (auto g = planeContact(a, planes_[w].point, planes_[w].normal))
-        hits.push_back({wallKey(i, w, 0), *g, true, planes_[w].normal, planes_[w].normal.dot(planes_[w].point),
-                        Vec3::Zero(), Vec3::Zero(), planes_[w].interaction ? &*planes_[w].interaction : nullptr});
-    }
-    for (std::size_t m = 0; m < meshes_.size(); ++m) {
-      if (!meshes_[m].active) continue;
-      // In the mesh's own frame: the particle shifted back by the mesh's offset.
-      const MeshWall& mw = meshes_[m];
-      const BodyPose local{a.shape, a.centre - mw.offset, a.rotation};
-      mw.mesh.query(local.centre, reach, near);
-      const std::size_t first = hits.size();
-      edges.clear();
-      for (int t : near) {
-        const Triangle& tri = mw.mesh.triangles()[t];
-        const auto c = triangleContact(local, tri);
-        if (!c) continue;
-        const WallInteraction* own = !mw.triangle_interaction.empty() ? &mw.triangle_interaction[t]
-                                     : mw.interaction                 ? &*mw.interaction
-                                                                      : nullptr;
-        WallHit h{wallKey(i, planes_.size() + m, t), c->geometry, c->face, tri.normal, tri.normal.dot(tri.v0),
-                  mw.offset, mw.velocity, own};
-        if (!c->face) {
-          edges.push_back(h);
-          continue;
-        }
-        // One contact per plane of a flat region: a deepest point on a shared edge belongs to both.
-        bool duplicate = false;
-        for (std::size_t k = first; k < hits.size() && !duplicate; ++k)
-          duplicate = hits[k].plane_normal.dot(h.plane_normal) > 1.0 - 1e-9 &&
-                      std::abs(hits[k].plane_offset - h.plane_offset) < 1e-9 * reach;
-        if (!duplicate) hits.push_back(h);
-      }
-      // Edge and vertex contacts count only where no face of this mesh already holds the same
-      // point, and once per point (two triangles share an edge).
-      const std::size_t faces_end = hits.size();
-      for (const WallHit& e : edges) {
-        const Vec3 q = e.geometry.point + 0.5 * e.geometry.overlap * e.geometry.normal;
-        bool covered = false;
-        for (std::size_t k = first; k < faces_end && !covered; ++k)
-          covered = std::abs(hits[k].plane_normal.dot(q) - hits[k].plane_offset) < 1e-9 * reach;
-        for (std::size_t k = faces_end; k < hits.size() && !covered; ++k)
-          covered = (hits[k].geometry.point + 0.5 * hits[k].geometry.overlap * hits[k].geometry.normal - q).norm() <
-                    1e-9 * reach;
-        if (!covered) hits.push_back(e);
-      }
-    }
-    const PairProperties props = wallProperties(i);
-    const BodyMotion wall{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-    for (const WallHit& h : hits) {
-      ContactHistory history;
-      if (const ContactHistory* old = findHistory(wall_records_, h.key)) {
-        history = *old;
-      } else {
-        // A particle rolling over a mesh moves from triangle to triangle: keep the history of its
-        // contact with the same wall along (nearly) the same normal.
-        const std::uint64_t lo = h.key & ~((std::uint64_t(1) << 24) - 1), hi = lo + (std::uint64_t(1) << 24);
-        auto it = std::lower_bound(wall_records_.begin(), wall_records_.end(), lo,
-                                   [](const Record& r, std::uint64_t k) { return r.key < k; });
-        for (; it != wall_records_.end() && it->key < hi; ++it)
-          if (it->history.normal.dot(h.geometry.normal) > 0.99) {
-            history = it->history;
-            break;
-          }
-      }
-      ContactGeometry geometry = h.geometry;
-      geometry.point += h.shift;
-      BodyMotion wall_at = wall;
-      wall_at.centre = geometry.point;
-      wall_at.velocity = h.velocity;
-      PairProperties pair = props;
-      if (h.interaction) pair.friction = h.interaction->friction, pair.rolling_friction = h.interaction->rolling_friction;
-      const ContactResult r = model_.evaluate(geometry, {p.position[i], p.velocity[i], p.angular_velocity[i]},
-                                              wall_at, pair, dt_, history);
-      o.force += r.force_on_a;
-      o.torque += r.torque_on_a;
-      o.records.push_back({h.key, history});
-      o.max_ratio = std::max(o.max_ratio, h.geometry.overlap / p.shape[i].equivalentRadius());
-      o.energy += r.elastic_energy;
-    }
-    std::sort(o.records.begin(), o.records.end(), [](const Record& x, const Record& y) { return x.key < y.key; });
+    wallContacts(i, reach, o);
   });
   std::vector<Record> records = std::move(spare_wall_records_);
   records.clear();

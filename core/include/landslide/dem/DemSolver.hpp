@@ -128,6 +128,8 @@ class DemSolver {
   std::vector<Record> pairRecordsOfSlots() const;
   void requireRoomForWall() const;
   void wallForces();
+  struct WallSum;
+  void wallContacts(std::size_t i, double reach, WallSum& o) const;
   void guard() const;
   void updateRest();
   PairProperties pairProperties(std::size_t i, std::size_t j) const;
