@@ -509,9 +509,11 @@ void DemSolver::guard() const {
       << " m, velocity " << p.velocity[i].transpose() << " m/s), step " << step_ << ", t = " << time_ << " s";
     throw NumericalFailure(m.str());
   };
+  // One test of the sum where there were thirteen: a NaN or an infinity in any term makes the sum NaN or
+  // infinite (a grain's state is far from overflowing the sum of its finite terms).
   auto finite = [&](std::size_t i) {
-    return p.position[i].allFinite() && p.velocity[i].allFinite() && p.angular_momentum[i].allFinite() &&
-           p.orientation[i].coeffs().allFinite();
+    return std::isfinite(p.position[i].sum() + p.velocity[i].sum() + p.angular_momentum[i].sum() +
+                         p.orientation[i].coeffs().sum());
   };
   auto inside = [&](std::size_t i) {
     for (int d = 0; d < (settings_.periodic_z ? 2 : 3); ++d)
