@@ -370,10 +370,11 @@ void DemSolver::sumForces() {
   });
 }
 
-// Grain i's contacts with the walls within `reach` of it, into o (the heavy part of the wall loop, apart
-// from it so that the loop over the grains stays small: called per grain, this body's frame was a
-// tenth of the wall loop's cost for the grains near no wall).
-void DemSolver::wallContacts(std::size_t i, double reach, WallSum& o) const {
+// Grain i's contacts with the walls within `reach` of it: their force and torque into o, their records
+// and diagnostics appended to its block's (the heavy part of the wall loop, apart from it so that the
+// loop over the grains stays small: called per grain, this body's frame was a tenth of the wall loop's
+// cost for the grains near no wall).
+void DemSolver::wallContacts(std::size_t i, double reach, WallSum& o, WallBlock& block) const {
   const auto& p = particles_;
   const BodyPose a = poseOf(p, i, p.position[i]);
   // Scratch per thread: no allocation per particle and step.
@@ -432,6 +433,7 @@ void DemSolver::wallContacts(std::size_t i, double reach, WallSum& o) const {
   }
   const PairProperties props = wallProperties(i);
   const BodyMotion wall{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  const std::size_t first_record = block.records.size();
   for (const WallHit& h : hits) {
     ContactHistory history;
     if (const ContactHistory* old = findHistory(wall_records_, h.key)) {
@@ -459,43 +461,54 @@ void DemSolver::wallContacts(std::size_t i, double reach, WallSum& o) const {
                                             wall_at, pair, dt_, history);
     o.force += r.force_on_a;
     o.torque += r.torque_on_a;
-    o.records.push_back({h.key, history});
-    o.max_ratio = std::max(o.max_ratio, h.geometry.overlap / p.shape[i].equivalentRadius());
-    o.energy += r.elastic_energy;
+    block.records.push_back({h.key, history});
+    DemDiagnostics& d = block.diagnostics;
+    ++d.wall_contacts;
+    d.max_overlap_ratio = std::max(d.max_overlap_ratio, h.geometry.overlap / p.shape[i].equivalentRadius());
+    d.elastic_energy += r.elastic_energy;
   }
-  std::sort(o.records.begin(), o.records.end(), [](const Record& x, const Record& y) { return x.key < y.key; });
+  // The keys of grain i's records follow every earlier grain's: sorted within the grain, the block's
+  // records are sorted.
+  std::sort(block.records.begin() + first_record, block.records.end(),
+            [](const Record& x, const Record& y) { return x.key < y.key; });
 }
 
 void DemSolver::wallForces() {
   const std::size_t n = particles_.size();
   wall_sums_.resize(n);
-  auto& out = wall_sums_;
   const auto& p = particles_;
-  parallelForBalanced(0, n, [&](std::size_t i) {
-    WallSum& o = out[i];
-    o.records.clear();
-    o.force.setZero();
-    o.torque.setZero();
-    o.max_ratio = 0.0;
-    o.energy = 0.0;
-    const double reach = contact_bodies_[i].bounding_radius;
-    // Most grains are near no wall: they leave here, before the pose and the scratch (a tenth of a
-    // dense bed's step went to the grains that touch none).
-    bool near_wall = false;
-    for (std::size_t w = 0; w < planes_.size() && !near_wall; ++w)
-      near_wall = planes_[w].active && (p.position[i] - planes_[w].point).dot(planes_[w].normal) <= reach;
-    for (std::size_t m = 0; m < meshes_.size() && !near_wall; ++m) near_wall = meshes_[m].active;
-    if (!near_wall) return;
-    wallContacts(i, reach, o);
+  // Blocks of grains as in the pair loop: each with its records in key order and its diagnostics, so
+  // that the whole does not depend on the thread count and no serial pass goes over every grain.
+  // About 32 blocks (a dense bed on 2 threads was 1-2% slower with the pair loop's 128).
+  const std::size_t block = std::clamp<std::size_t>(n / 32, 64, 2048);
+  const std::size_t blocks = (n + block - 1) / block;
+  if (wall_blocks_.size() < blocks) wall_blocks_.resize(blocks);  // kept with their capacity
+  parallelBlocks(0, n, block, [&](std::size_t b, std::size_t lo, std::size_t hi) {
+    WallBlock& wb = wall_blocks_[b];
+    wb.records.clear();
+    wb.diagnostics = DemDiagnostics{};
+    for (std::size_t i = lo; i < hi; ++i) {
+      WallSum& o = wall_sums_[i];
+      o.force.setZero();
+      o.torque.setZero();
+      const double reach = contact_bodies_[i].bounding_radius;
+      // Most grains are near no wall: they leave here, before the pose and the scratch (a tenth of a
+      // dense bed's step went to the grains that touch none).
+      bool near_wall = false;
+      for (std::size_t w = 0; w < planes_.size() && !near_wall; ++w)
+        near_wall = planes_[w].active && (p.position[i] - planes_[w].point).dot(planes_[w].normal) <= reach;
+      for (std::size_t m = 0; m < meshes_.size() && !near_wall; ++m) near_wall = meshes_[m].active;
+      if (near_wall) wallContacts(i, reach, o, wb);
+    }
   });
   std::vector<Record> records = std::move(spare_wall_records_);
   records.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (out[i].records.empty()) continue;  // adds nothing below
-    diagnostics_.wall_contacts += out[i].records.size();
-    diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, out[i].max_ratio);
-    diagnostics_.elastic_energy += out[i].energy;
-    records.insert(records.end(), out[i].records.begin(), out[i].records.end());
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const WallBlock& wb = wall_blocks_[b];
+    diagnostics_.wall_contacts += wb.diagnostics.wall_contacts;
+    diagnostics_.max_overlap_ratio = std::max(diagnostics_.max_overlap_ratio, wb.diagnostics.max_overlap_ratio);
+    diagnostics_.elastic_energy += wb.diagnostics.elastic_energy;
+    records.insert(records.end(), wb.records.begin(), wb.records.end());
   }
   spare_wall_records_ = std::move(wall_records_);
   wall_records_ = std::move(records);

@@ -129,7 +129,8 @@ class DemSolver {
   void requireRoomForWall() const;
   void wallForces();
   struct WallSum;
-  void wallContacts(std::size_t i, double reach, WallSum& o) const;
+  struct WallBlock;
+  void wallContacts(std::size_t i, double reach, WallSum& o, WallBlock& block) const;
   void guard() const;
   void updateRest();
   PairProperties pairProperties(std::size_t i, std::size_t j) const;
@@ -150,10 +151,12 @@ class DemSolver {
     double bounding_radius = 0.0, equivalent_radius = 0.0, mass = 0.0;
     bool sphere = false;  // bounding_radius is then the radius
   };
-  struct WallSum {
-    std::vector<Record> records;
+  struct WallSum {  // per grain: its walls' force and torque
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-    double max_ratio = 0.0, energy = 0.0;
+  };
+  struct WallBlock {  // per block of grains: their wall contacts' records and diagnostics
+    std::vector<Record> records;
+    DemDiagnostics diagnostics;
   };
 
   DemSettings settings_;
@@ -170,6 +173,7 @@ class DemSolver {
   // each particle sums its own pair forces in parallel, in the order a serial loop over pairs would.
   std::vector<std::uint32_t> incident_start_, incident_;
   std::vector<WallSum> wall_sums_;
+  std::vector<WallBlock> wall_blocks_;
   Domain domain_;
   ContactModel model_;
   BroadPhase broad_phase_;
