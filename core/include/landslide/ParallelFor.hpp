@@ -29,14 +29,18 @@ void parallelForBalanced(std::size_t begin, std::size_t end, Body&& body) {
   for (long long i = b; i < e; ++i) body(static_cast<std::size_t>(i));
 }
 
-// [begin, end) in blocks of `block` indices, fixed whatever the thread count, handed out as threads come
-// free: body(b, lo, hi) runs block b over [lo, hi). A body may sum within its block, in index order, into
-// the block's own slot: summed over the blocks in order, such a reduction does not depend on the thread
-// count or on timing (the DEM pair loop's diagnostics).
+// [begin, end) in blocks of `block` indices, fixed whatever the thread count: body(b, lo, hi) runs block b
+// over [lo, hi). A body may sum within its block, in index order, into the block's own slot: summed over
+// the blocks in order, such a reduction does not depend on the thread count or on timing (the DEM pair
+// loop's diagnostics). Each thread takes one contiguous run of blocks (a static schedule): the DEM's
+// pairs are sorted by their first grain, so a thread's pairs are mostly of the grains its per-grain
+// loops own, and the grains' lines stay in one core's cache. Handed out as threads came free, each
+// step moved half the grains' lines between the cores (dense bed on 2 threads 0.86 -> 0.65 s, the
+// default landslide's run-out 107 -> 79 s with the same deposit).
 template <class Body>
 void parallelBlocks(std::size_t begin, std::size_t end, std::size_t block, Body&& body) {
   const long long blocks = static_cast<long long>((end - begin + block - 1) / block);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(static)
   for (long long b = 0; b < blocks; ++b) {
     const std::size_t lo = begin + static_cast<std::size_t>(b) * block;
     body(static_cast<std::size_t>(b), lo, std::min(end, lo + block));
