@@ -15,20 +15,6 @@ void parallelFor(std::size_t begin, std::size_t end, Body&& body) {
   for (long long i = b; i < e; ++i) body(static_cast<std::size_t>(i));
 }
 
-// The same with chunks handed out as threads come free, for loops whose iterations differ in cost
-// (contacts: a touching pair costs many times a rejected one). Only for bodies that write nothing but
-// their own index's results: the results then do not depend on which thread ran what.
-// About 16 chunks a thread (at least 64 iterations each): each hand-out is an atomic on a line the
-// threads share, and at 64 iterations a chunk those cost a sixth of a dense bed's pair loop on 2 threads
-// (bench_dem_bed: 1.98 -> 1.70 s wall with 1024-iteration chunks, the forces bit for bit the same).
-template <class Body>
-void parallelForBalanced(std::size_t begin, std::size_t end, Body&& body) {
-  const long long b = static_cast<long long>(begin), e = static_cast<long long>(end);
-  const long long chunk = std::max<long long>(64, (e - b) / (16LL * omp_get_max_threads()));
-#pragma omp parallel for schedule(dynamic, chunk)
-  for (long long i = b; i < e; ++i) body(static_cast<std::size_t>(i));
-}
-
 // [begin, end) in blocks of `block` indices, fixed whatever the thread count: body(b, lo, hi) runs block b
 // over [lo, hi). A body may sum within its block, in index order, into the block's own slot: summed over
 // the blocks in order, such a reduction does not depend on the thread count or on timing (the DEM pair
