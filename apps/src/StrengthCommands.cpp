@@ -21,6 +21,8 @@ namespace landslide::app {
 
 namespace {
 
+// For names and messages (a trial's directory, the answer line); the trials' scene overrides carry every
+// digit (sceneOverride).
 std::string number(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.10g", v);
@@ -89,16 +91,16 @@ int strengthSearch(const SearchOptions& o, const std::string& kind) {
   const MaterialParameters m = base->solverSettings().material;
   auto sceneFor = [&](double x, std::optional<double> cfl) {
     std::vector<std::string> sets = o.sets;
-    if (cfl) sets.push_back("time.cfl=" + number(*cfl));
+    if (cfl) sets.push_back(sceneOverride("time.cfl", *cfl));
     sets.push_back("loading.mode=two_stage");
     sets.push_back("output.analyze_failure=false");  // trials need the decision only
     if (cohesion) {
-      sets.push_back("material.cohesion=" + number(x));
+      sets.push_back(sceneOverride("material.cohesion", x));
     } else {  // strength reduction: c / F and tan(phi) / F together; psi never above the reduced phi
       const double phi = std::atan(std::tan(m.friction_angle * M_PI / 180.0) / x) * 180.0 / M_PI;
-      sets.push_back("material.cohesion=" + number(m.cohesion / x));
-      sets.push_back("material.friction_angle=" + number(phi));
-      sets.push_back("material.dilatancy_angle=" + number(std::min(m.dilatancy_angle, phi)));
+      sets.push_back(sceneOverride("material.cohesion", m.cohesion / x));
+      sets.push_back(sceneOverride("material.friction_angle", phi));
+      sets.push_back(sceneOverride("material.dilatancy_angle", std::min(m.dilatancy_angle, phi)));
     }
     return Scene::load(o.scene, sets);
   };
