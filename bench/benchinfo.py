@@ -85,6 +85,23 @@ def write_result(name, payload, out=None):
     return path
 
 
+def cached_run(exe, scene, out, sets, threads=None, echo=False):
+    """`landslide run SCENE --set KEY=VALUE ...` into OUT, unless OUT/summary.json is already there (a
+    bench run again reuses its runs); returns that summary. threads sets OMP_NUM_THREADS (None: inherited);
+    echo prints the command first."""
+    out = pathlib.Path(out)
+    summary = out / "summary.json"
+    if not summary.exists():
+        cmd = [str(exe), "run", str(scene), "--out", str(out), "--force", "--quiet"]
+        for kv in sets:
+            cmd += ["--set", kv]
+        env = dict(os.environ) if threads is None else dict(os.environ, OMP_NUM_THREADS=str(threads))
+        if echo:
+            print("+", " ".join(cmd), flush=True)
+        subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL)
+    return json.loads(summary.read_text())
+
+
 def options(name, runs_default, executables, extra=None):
     """The options every bench script takes: [OUT] (default bench/results), --build DIR (default build),
     --runs DIR (its runs, reused when there; only where runs_default is given), and `extra`

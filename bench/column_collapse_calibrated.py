@@ -19,10 +19,8 @@ kept in --runs (default /tmp/landslide-column-calibrated) and reused.
 """
 import argparse
 import json
-import os
 import pathlib
 import statistics
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
@@ -46,13 +44,7 @@ def height_law(a):
 
 def run(runs, case, sets):
     out = runs / case["name"]
-    summary = out / "summary.json"
-    if not summary.exists():
-        cmd = [str(EXE), "run", str(SCENE), "--out", str(out), "--force", "--quiet"]
-        for kv in sets:
-            cmd += ["--set", kv]
-        subprocess.run(cmd, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"), stdout=subprocess.DEVNULL)
-    s = json.loads(summary.read_text())
+    s = benchinfo.cached_run(EXE, SCENE, out, sets, threads=1)
     return {"normalised_runout": s["runout"]["normalised"], "final_height_m": s["deposit"]["final_height_m"],
             "initial_height_m": s["deposit"]["initial_height_m"], "aspect_ratio": s["deposit"]["aspect_ratio"],
             "reached_end_wall": s["runout"]["reached_end_wall"], "grains": s["particles"]["count"],

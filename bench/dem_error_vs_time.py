@@ -17,8 +17,6 @@ Writes OUT/dem_error_vs_time.json and OUT/dem_error_vs_time.png (default OUT: be
 --runs (default /tmp/landslide-dem-error-vs-time), and a run already there is reused. About 20 minutes
 on 2 cores with three seeds (--quick: to L0/d = 20, two time-step fractions, one seed). Never part of CI.
 """
-import json
-import subprocess
 import sys
 from pathlib import Path
 
@@ -35,15 +33,11 @@ MIDDLE = 15
 
 def run(build, runs, n, fraction, seed=1):
     d = runs / f"n{n}-dt{fraction:g}-seed{seed}"
-    if not (d / "summary.json").exists():
-        diameter = L0 / n
-        cmd = [str(build / "bin" / "landslide"), "run", str(SCENE), "--out", str(d), "--force", "--quiet",
-               "--set", f"particles.diameter={diameter!r}", "--set", f"dem.slice_thickness={4 * diameter!r}",
-               "--set", f"dem.time_step_fraction={fraction!r}", "--set", f"particles.seed={seed}",
-               "--set", "time.end=5"]
-        print("+", " ".join(cmd), flush=True)
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    s = json.loads((d / "summary.json").read_text())
+    diameter = L0 / n
+    s = benchinfo.cached_run(build / "bin" / "landslide", SCENE, d,
+                             [f"particles.diameter={diameter!r}", f"dem.slice_thickness={4 * diameter!r}",
+                              f"dem.time_step_fraction={fraction!r}", f"particles.seed={seed}", "time.end=5"],
+                             echo=True)
     return {"grains_across": n, "diameter_m": L0 / n, "time_step_fraction": fraction, "seed": seed,
             "grains": s["particles"]["count"], "steps": s["steps"], "wall_s": s["wall_time_s"],
             "status": s.get("status"), "normalised_runout": s["runout"]["normalised"],

@@ -12,11 +12,8 @@ heap, 40 s on the small one (one thread each, two at a time).
 """
 import argparse
 import itertools
-import json
-import os
 import pathlib
 import statistics
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
@@ -34,14 +31,7 @@ HEAPS = {
 
 def run(runs, heap, seed, sets):
     out = runs / heap / f"seed-{seed}"
-    summary = out / "summary.json"
-    if not summary.exists():
-        cmd = [str(EXE), "run", str(SCENE), "--out", str(out), "--force", "--quiet"]
-        for kv in HEAPS[heap] + sets + [f"particles.seed={seed}"]:
-            cmd += ["--set", kv]
-        env = dict(os.environ, OMP_NUM_THREADS="1")
-        subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL)
-    s = json.loads(summary.read_text())
+    s = benchinfo.cached_run(EXE, SCENE, out, HEAPS[heap] + sets + [f"particles.seed={seed}"], threads=1)
     return {"seed": seed, "angle_deg": s["repose"]["angle_deg"], "solid_fraction": s["repose"]["solid_fraction"],
             "fit_columns": s["repose"]["fit_columns"], "grains": s["particles"]["count"],
             "wall_time_s": s["wall_time_s"], "dir": str(out)}

@@ -11,11 +11,8 @@ OUT/repose_shape.json (default bench/results). Two single-thread runs at a time;
 minute a heap, the blockiest super-quadrics several.
 """
 import argparse
-import json
-import os
 import pathlib
 import statistics
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
@@ -46,13 +43,8 @@ def shape_sets(shape):
 
 def run(runs, name, seed, sets):
     out = runs / name / f"seed-{seed}"
-    summary = out / "summary.json"
-    if not summary.exists():
-        cmd = [str(EXE), "run", str(SCENE), "--out", str(out), "--force", "--quiet"]
-        for kv in HEAP + shape_sets(SHAPES[name]) + sets + [f"particles.seed={seed}", "output.interval=1"]:
-            cmd += ["--set", kv]
-        subprocess.run(cmd, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"), stdout=subprocess.DEVNULL)
-    s = json.loads(summary.read_text())
+    s = benchinfo.cached_run(EXE, SCENE, out, HEAP + shape_sets(SHAPES[name]) + sets +
+                             [f"particles.seed={seed}", "output.interval=1"], threads=1)
     # No heap where the grains never come to rest (spheres that do not resist rolling roll on along the
     # floor until time.end): no angle then.
     rep = s.get("repose", {})
