@@ -85,6 +85,29 @@ TEST(SuperQuadric, SupportPointsLieOnTheSurfaceWithTheirNormalAlongTheDirection)
   }
 }
 
+TEST(SuperQuadric, SupportJacobianAgreesWithCentralDifferencesAndAnnihilatesTheDirection) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  for (double n : {2.0, 3.0, 4.0, 6.0, 12.0}) {
+    for (const SuperQuadric& s : {SuperQuadric(Vec3(0.3, 0.2, 0.12), n), SuperQuadric::sphere(0.2)}) {
+      for (int k = 0; k < 100; ++k) {
+        const Vec3 d = Vec3(g(rng), g(rng), g(rng)).normalized();
+        Mat3 j;
+        const Vec3 x = s.support(d, j);
+        EXPECT_LT((x - s.support(d)).norm(), 1e-15);
+        // Central differences: an error of order h^2 times the third derivative, which grows as a
+        // component of d goes to zero (like |d_i|^(1/(n-1) - 3)): the step is taken relative to it.
+        const double h = 1e-4 * std::min(1.0, d.cwiseAbs().minCoeff());
+        Mat3 fd;
+        for (int c = 0; c < 3; ++c)
+          fd.col(c) = (s.support(d + h * Vec3::Unit(c)) - s.support(d - h * Vec3::Unit(c))) / (2 * h);
+        EXPECT_LT((j - fd).norm(), 1e-5 * (1.0 + fd.norm())) << "n " << n << " d " << d.transpose();
+        EXPECT_LT((j * d).norm(), 1e-12 * (1.0 + j.norm()));  // degree zero in d
+      }
+    }
+  }
+}
+
 TEST(SuperQuadric, RestingHeightOnFaceAndCornerFromThePlaneContact) {
   // A cube-like body (n = 8) over the plane y = 0: the overlap vanishes when the centre is at the
   // support value along -y, a on a face and sqrt(3) a 3^(-1/n) balanced on a corner.

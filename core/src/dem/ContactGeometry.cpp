@@ -34,9 +34,12 @@ bool orientedBoxesOverlap(const BodyPose& a, const BodyPose& b) {
 
 namespace {
 
-// A posed body's support function in the world frame, with its Jacobian where it has a closed form.
-// Ellipsoids (n = 2): s(n) = M n / sqrt(n.M n) with M = R diag(a^2) R^T, and ds/dn = (M - s s^T) / w;
-// spheres: s = r n/|n|. Other blockiness exponents fall back to forward differences of supportWorld.
+// A posed body's support function in the world frame, with its Jacobian in closed form. Ellipsoids
+// (n = 2): s(n) = M n / sqrt(n.M n) with M = R diag(a^2) R^T, and ds/dn = (M - s s^T) / w; spheres:
+// s = r n/|n|; other blockiness exponents: R (dx/dd) R^T from the body frame's SuperQuadric::support.
+// (Forward differences of the supports cost two more evaluations of both bodies a Newton step. The
+// general Jacobian is computed again from n rather than kept from the evaluation: keeping it, the line
+// search's evaluations copied two more matrices, and measured no faster.)
 struct WorldSupport {
   const BodyPose* pose;
   enum class Kind { sphere, ellipsoid, general } kind;
@@ -66,11 +69,13 @@ struct WorldSupport {
     }
     return supportWorld(*pose, n);
   }
-  bool analytic() const { return kind != Kind::general; }
   // ds/dn at a unit n, given s = s(n); for the ellipsoid w = sqrt(n.M n) = n.s.
   Mat3 jacobian(const Vec3& n, const Vec3& s) const {
     if (kind == Kind::sphere) return radius * (Mat3::Identity() - n * n.transpose());
-    return (m - s * s.transpose()) / n.dot(s);
+    if (kind == Kind::ellipsoid) return (m - s * s.transpose()) / n.dot(s);
+    Mat3 j;
+    pose->shape->support(pose->rotation.transpose() * n, j);
+    return pose->rotation * j * pose->rotation.transpose();
   }
 };
 
@@ -101,31 +106,18 @@ bool minimise(const WorldSupport& a, const WorldSupport& b, const Vec3& d, Vec3 
               Evaluation& e_out, int& iterations) {
   Evaluation e = evaluate(a, b, d, n);
   if (e.f < 0.0) return false;
-  const double eps = 1e-6;
   const double tol = 1e-9 * scale;
-  const bool analytic = a.analytic() && b.analytic();
   int it = 0;
   for (; it < 40; ++it) {
     Vec3 t1, t2;
     tangentBasis(n, t1, t2);
     const Eigen::Vector2d g(e.q.dot(t1), e.q.dot(t2));
     if (g.norm() < tol) break;
-    // Riemannian Hessian: P (dq/dn) P - f I, with dq/dn = J_A(n) + J_B(-n) in closed form for spheres
-    // and ellipsoids, by forward differences of the supports otherwise.
+    // Riemannian Hessian: P (dq/dn) P - f I, with dq/dn = J_A(n) + J_B(-n) in closed form.
     Eigen::Matrix2d H;
-    if (analytic) {
-      const Mat3 j = a.jacobian(n, e.sa) + b.jacobian(-n, e.sb);
-      const Vec3 j1 = j * t1, j2 = j * t2;
-      H << t1.dot(j1), t1.dot(j2), t2.dot(j1), t2.dot(j2);
-    } else {
-      const Vec3 dirs[2] = {t1, t2};
-      for (int k = 0; k < 2; ++k) {
-        const Vec3 nk = (n + eps * dirs[k]).normalized();
-        const Vec3 dq = (evaluate(a, b, d, nk).q - e.q) / eps;
-        H(0, k) = t1.dot(dq);
-        H(1, k) = t2.dot(dq);
-      }
-    }
+    const Mat3 j = a.jacobian(n, e.sa) + b.jacobian(-n, e.sb);
+    const Vec3 j1 = j * t1, j2 = j * t2;
+    H << t1.dot(j1), t1.dot(j2), t2.dot(j1), t2.dot(j2);
     const double h01 = 0.5 * (H(0, 1) + H(1, 0));
     const double h00 = H(0, 0) - e.f, h11 = H(1, 1) - e.f;
     // Eigenvalues of the symmetric 2x2 in closed form.

@@ -117,6 +117,52 @@ Vec3 SuperQuadric::support(const Vec3& d) const {
   return x;
 }
 
+Vec3 SuperQuadric::support(const Vec3& d, Mat3& jacobian) const {
+  if (sphere_) {
+    const double len = d.norm();
+    const Vec3 u = d / len;
+    jacobian = a_.x() / len * (Mat3::Identity() - u * u.transpose());
+    return a_.x() * u;
+  }
+  if (n_ == 2.0) {  // x = M d / w, w = sqrt(d.M d), M = diag(a^2): dx/dd = (M - x x^T) / w
+    const Vec3 a2 = a_.cwiseProduct(a_);
+    const Vec3 ad = a2.cwiseProduct(d);
+    const double w = std::sqrt(d.dot(ad));
+    const Vec3 x = ad / w;
+    jacobian = (Mat3(a2.asDiagonal()) - x * x.transpose()) / w;
+    return x;
+  }
+  // In the scaled direction d~ = d / m, m = max a_i |d_i| (as support() scales it), then dx/dd = J~ / m.
+  Vec3 ad = a_.cwiseProduct(d.cwiseAbs());
+  const double m = ad.maxCoeff();
+  ad /= m;
+  const double p = 1.0 / (n_ - 1.0);
+  Vec3 u;
+  double sum = 0.0;
+  // The point as support() computes it, to the bit.
+  for (int i = 0; i < 3; ++i) {
+    if (n_ == 4.0) {
+      u[i] = cubeRoot(ad[i]);
+      sum += (u[i] * u[i]) * (u[i] * u[i]);
+    } else {
+      u[i] = ad[i] > 0.0 ? std::pow(ad[i], p) : 0.0;
+      sum += std::pow(u[i], n_);
+    }
+  }
+  const double scale = n_ == 4.0 ? 1.0 / std::sqrt(std::sqrt(sum)) : std::pow(sum, -1.0 / n_);
+  constexpr double kFloor = 1e-12;
+  const double floor_ratio = n_ == 4.0 ? cubeRoot(kFloor) / kFloor : std::pow(kFloor, p - 1.0);
+  Vec3 x, y, diag;
+  for (int i = 0; i < 3; ++i) {
+    x[i] = std::copysign(a_[i] * u[i] * scale, d[i]);
+    y[i] = std::copysign(a_[i] * u[i], d[i]);
+    // x_i / d~_i = a_i^2 scale u_i / (a_i |d~_i|), with u / ad = ad^(p - 1) held finite near zero.
+    diag[i] = a_[i] * a_[i] * scale * (ad[i] > kFloor ? u[i] / ad[i] : floor_ratio);
+  }
+  jacobian = (p / m) * (Mat3(diag.asDiagonal()) - x * y.transpose() / sum);
+  return x;
+}
+
 Vec3 SuperQuadric::surfacePoint(double eta, double omega) const {
   const double e = 2.0 / n_;
   const double ce = std::cos(eta), se = std::sin(eta);

@@ -39,6 +39,11 @@ class SuperQuadric {
   // Support point: the surface point farthest along `direction` (body frame, need not be unit).
   // Closed form for one exponent: x_i = sgn(d_i) a_i u_i / (sum u^n)^(1/n), u_i = (a_i |d_i|)^(1/(n-1)).
   Vec3 support(const Vec3& direction) const;
+  // The same point and its derivative dx/dd (body frame): with u_i as above, S = sum u_i a_i|d_i| and
+  // p = 1/(n-1), dx_i/dd_k = p (x_i / d_i delta_ik - x_i sgn(d_k) a_k u_k / S); J d = 0, the support being
+  // of degree zero in d. Where a component of d vanishes (a face's centre of a blocky body, whose
+  // curvature is zero there) the derivative is unbounded; it is taken at 1e-12 of the largest component.
+  Vec3 support(const Vec3& direction, Mat3& jacobian) const;
   // Surface point at spherical angles (eta in [-pi/2, pi/2], omega in [-pi, pi]) of the parametric form.
   Vec3 surfacePoint(double eta, double omega) const;
 
