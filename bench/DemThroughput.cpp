@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
 
 #include "landslide/dem/DemSolver.hpp"
 
@@ -58,11 +59,20 @@ void measure(const char* label, const SuperQuadric& shape, int nx, int ny, int n
 
 }  // namespace
 
+// Usage: bench_dem_throughput [STEPS] [spheres|ellipsoids|superquadrics]  (default 200 steps, all three)
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 200;
+  const std::string only = argc > 2 ? argv[2] : "";
+  if (!only.empty() && only != "spheres" && only != "ellipsoids" && only != "superquadrics") {
+    std::fprintf(stderr, "bench_dem_throughput: bed '%s' unknown; allowed: spheres, ellipsoids, superquadrics\n", only.c_str());
+    return 2;
+  }
+  auto wanted = [&](const char* bed) { return only.empty() || only == bed; };
   std::printf("DEM throughput, %d OpenMP threads, %d steps each\n", omp_get_max_threads(), steps);
-  measure("spheres d = 1 cm", SuperQuadric::sphere(0.005), 50, 20, 20, steps);
-  measure("ellipsoids 1 : 0.8 : 0.7, n = 2", SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 2.0), 50, 20, 20, steps);
-  measure("super-quadrics 1 : 0.8 : 0.7, n = 4", SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 4.0), 50, 20, 20, steps);
+  if (wanted("spheres")) measure("spheres d = 1 cm", SuperQuadric::sphere(0.005), 50, 20, 20, steps);
+  if (wanted("ellipsoids"))
+    measure("ellipsoids 1 : 0.8 : 0.7, n = 2", SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 2.0), 50, 20, 20, steps);
+  if (wanted("superquadrics"))
+    measure("super-quadrics 1 : 0.8 : 0.7, n = 4", SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 4.0), 50, 20, 20, steps);
   return 0;
 }
