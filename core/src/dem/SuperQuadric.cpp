@@ -84,64 +84,35 @@ Vec3 SuperQuadric::normalAt(const Vec3& x) const {
   return g.normalized();
 }
 
-Vec3 SuperQuadric::support(const Vec3& d) const {
-  if (sphere_) return a_.x() * d.normalized();
-  if (n_ == 2.0) {
-    const Vec3 ad = a_.cwiseProduct(a_).cwiseProduct(d);
-    return ad / std::sqrt(d.dot(ad));
-  }
-  // Scaled so the largest a_i |d_i| is 1: no overflow or underflow for blocky shapes.
-  Vec3 ad = a_.cwiseProduct(d.cwiseAbs());
-  ad /= ad.maxCoeff();
-  Vec3 u;
-  if (n_ == 4.0) {  // the common blockiness, without pow: u = cbrt(a|d|), sum u^4
-    double sum = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      u[i] = cubeRoot(ad[i]);
-      sum += (u[i] * u[i]) * (u[i] * u[i]);
-    }
-    const double scale = 1.0 / std::sqrt(std::sqrt(sum));
-    Vec3 x;
-    for (int i = 0; i < 3; ++i) x[i] = std::copysign(a_[i] * u[i] * scale, d[i]);
-    return x;
-  }
-  const double p = 1.0 / (n_ - 1.0);
-  double sum = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    u[i] = ad[i] > 0.0 ? std::pow(ad[i], p) : 0.0;
-    sum += std::pow(u[i], n_);
-  }
-  const double scale = std::pow(sum, -1.0 / n_);
-  Vec3 x;
-  for (int i = 0; i < 3; ++i) x[i] = std::copysign(a_[i] * u[i] * scale, d[i]);
-  return x;
-}
-
-Vec3 SuperQuadric::support(const Vec3& d, Mat3& jacobian) const {
+// The support point, and where WithJacobian its derivative dx/dd, in one body: the two public
+// overloads are the same arithmetic, so their points agree to the bit.
+template <bool WithJacobian>
+Vec3 SuperQuadric::supportOf(const Vec3& d, Mat3* jacobian) const {
   if (sphere_) {
-    const double len = d.norm();
-    const Vec3 u = d / len;
-    jacobian = a_.x() / len * (Mat3::Identity() - u * u.transpose());
-    return a_.x() * u;
+    if constexpr (WithJacobian) {
+      const Vec3 u = d.normalized();
+      *jacobian = a_.x() / d.norm() * (Mat3::Identity() - u * u.transpose());
+    }
+    return a_.x() * d.normalized();
   }
   if (n_ == 2.0) {  // x = M d / w, w = sqrt(d.M d), M = diag(a^2): dx/dd = (M - x x^T) / w
     const Vec3 a2 = a_.cwiseProduct(a_);
     const Vec3 ad = a2.cwiseProduct(d);
     const double w = std::sqrt(d.dot(ad));
     const Vec3 x = ad / w;
-    jacobian = (Mat3(a2.asDiagonal()) - x * x.transpose()) / w;
+    if constexpr (WithJacobian) *jacobian = (Mat3(a2.asDiagonal()) - x * x.transpose()) / w;
     return x;
   }
-  // In the scaled direction d~ = d / m, m = max a_i |d_i| (as support() scales it), then dx/dd = J~ / m.
+  // Scaled so the largest a_i |d_i| is 1 (no overflow or underflow for blocky shapes): d~ = d / m,
+  // m = max a_i |d_i|, and dx/dd = (dx/dd~) / m.
   Vec3 ad = a_.cwiseProduct(d.cwiseAbs());
   const double m = ad.maxCoeff();
   ad /= m;
   const double p = 1.0 / (n_ - 1.0);
   Vec3 u;
   double sum = 0.0;
-  // The point as support() computes it, to the bit.
   for (int i = 0; i < 3; ++i) {
-    if (n_ == 4.0) {
+    if (n_ == 4.0) {  // the common blockiness, without pow: u = cbrt(a|d|), sum u^4
       u[i] = cubeRoot(ad[i]);
       sum += (u[i] * u[i]) * (u[i] * u[i]);
     } else {
@@ -150,18 +121,25 @@ Vec3 SuperQuadric::support(const Vec3& d, Mat3& jacobian) const {
     }
   }
   const double scale = n_ == 4.0 ? 1.0 / std::sqrt(std::sqrt(sum)) : std::pow(sum, -1.0 / n_);
-  constexpr double kFloor = 1e-12;
-  const double floor_ratio = n_ == 4.0 ? cubeRoot(kFloor) / kFloor : std::pow(kFloor, p - 1.0);
-  Vec3 x, y, diag;
-  for (int i = 0; i < 3; ++i) {
-    x[i] = std::copysign(a_[i] * u[i] * scale, d[i]);
-    y[i] = std::copysign(a_[i] * u[i], d[i]);
-    // x_i / d~_i = a_i^2 scale u_i / (a_i |d~_i|), with u / ad = ad^(p - 1) held finite near zero.
-    diag[i] = a_[i] * a_[i] * scale * (ad[i] > kFloor ? u[i] / ad[i] : floor_ratio);
+  Vec3 x;
+  for (int i = 0; i < 3; ++i) x[i] = std::copysign(a_[i] * u[i] * scale, d[i]);
+  if constexpr (WithJacobian) {
+    constexpr double kFloor = 1e-12;
+    Vec3 y, diag;
+    for (int i = 0; i < 3; ++i) {
+      y[i] = std::copysign(a_[i] * u[i], d[i]);
+      // x_i / d~_i = a_i^2 scale u_i / (a_i |d~_i|), with u / ad = ad^(p - 1) held finite near zero.
+      const double ratio = ad[i] > kFloor ? u[i] / ad[i] : std::pow(kFloor, p - 1.0);
+      diag[i] = a_[i] * a_[i] * scale * ratio;
+    }
+    *jacobian = (p / m) * (Mat3(diag.asDiagonal()) - x * y.transpose() / sum);
   }
-  jacobian = (p / m) * (Mat3(diag.asDiagonal()) - x * y.transpose() / sum);
   return x;
 }
+
+Vec3 SuperQuadric::support(const Vec3& d) const { return supportOf<false>(d, nullptr); }
+
+Vec3 SuperQuadric::support(const Vec3& d, Mat3& jacobian) const { return supportOf<true>(d, &jacobian); }
 
 Vec3 SuperQuadric::surfacePoint(double eta, double omega) const {
   const double e = 2.0 / n_;

@@ -48,6 +48,9 @@ class SuperQuadric {
   Vec3 surfacePoint(double eta, double omega) const;
 
  private:
+  template <bool WithJacobian>
+  Vec3 supportOf(const Vec3& direction, Mat3* jacobian) const;
+
   Vec3 a_ = Vec3::Ones();
   double n_ = 2.0;
   bool sphere_ = true;
