@@ -4,9 +4,11 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -63,16 +65,21 @@ void measure(const char* label, const SuperQuadric& shape, int nx, int ny, int n
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 200;
   const std::string only = argc > 2 ? argv[2] : "";
-  if (!only.empty() && only != "spheres" && only != "ellipsoids" && only != "superquadrics") {
+  struct Bed {
+    const char* name;
+    const char* label;
+    SuperQuadric shape;
+  };
+  const Bed beds[] = {
+      {"spheres", "spheres d = 1 cm", SuperQuadric::sphere(0.005)},
+      {"ellipsoids", "ellipsoids 1 : 0.8 : 0.7, n = 2", SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 2.0)},
+      {"superquadrics", "super-quadrics 1 : 0.8 : 0.7, n = 4", SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 4.0)}};
+  if (!only.empty() && std::none_of(std::begin(beds), std::end(beds), [&](const Bed& b) { return only == b.name; })) {
     std::fprintf(stderr, "bench_dem_throughput: bed '%s' unknown; allowed: spheres, ellipsoids, superquadrics\n", only.c_str());
     return 2;
   }
-  auto wanted = [&](const char* bed) { return only.empty() || only == bed; };
   std::printf("DEM throughput, %d OpenMP threads, %d steps each\n", omp_get_max_threads(), steps);
-  if (wanted("spheres")) measure("spheres d = 1 cm", SuperQuadric::sphere(0.005), 50, 20, 20, steps);
-  if (wanted("ellipsoids"))
-    measure("ellipsoids 1 : 0.8 : 0.7, n = 2", SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 2.0), 50, 20, 20, steps);
-  if (wanted("superquadrics"))
-    measure("super-quadrics 1 : 0.8 : 0.7, n = 4", SuperQuadric(Vec3(0.006, 0.0048, 0.0042), 4.0), 50, 20, 20, steps);
+  for (const Bed& b : beds)
+    if (only.empty() || only == b.name) measure(b.label, b.shape, 50, 20, 20, steps);
   return 0;
 }
