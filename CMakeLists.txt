@@ -31,6 +31,16 @@ if(LANDSLIDE_SANITIZE)
   add_link_options(-fsanitize=${sanitize_list})
 endif()
 
+# The host's own instruction set (AVX-512, FMA on this project's machines): the SPH column collapse in
+# SPHinXsys's configuration ran 15% faster (bench/README.md, 2026-12-19). Off by default: such a binary
+# runs only on CPUs like the one that built it, and FMA rounds differently, so its outputs are not
+# bitwise those of the reference runs. Global, since Eigen's alignment of fixed-size types follows the
+# instruction set and must agree between every library that passes them.
+option(LANDSLIDE_NATIVE_ARCH "Compile for the building machine's CPU (-march=native)" OFF)
+if(LANDSLIDE_NATIVE_ARCH)
+  add_compile_options(-march=native)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(yaml-cpp REQUIRED)
