@@ -13,11 +13,13 @@ and SPHinXsys's TBB workers both follow the affinity mask), R times per core cou
 soil particle-steps per second per core is taken within each pair. Without it only ours runs, beside the
 figures the issue quotes for SPHinXsys. Both run-outs are also taken by one rule, the outermost particle
 plus half a spacing, from each code's particle state at 0.8 s (ours additionally by its own deposit-front
-rule, `summary.json`'s runout). --compare-build runs a second build of ours in each pair too (another
+rule, `summary.json`'s runout), and the two deposits' surfaces are compared bin by bin (0.1 L0) across
+the tank: profile_difference, largest and RMS. Our walls are no-slip, as SPHinXsys's act (see SETS).
+--compare-build runs a second build of ours in each pair too (another
 compiler or flags, e.g. LANDSLIDE_NATIVE_ARCH), so its ratio is measured in the same period of the host.
 Writes OUT/sph_column_collapse_sphinxsys.json (default bench/results); each code's particle state at
 0.8 s is kept in --runs (default /tmp/landslide-sphinxsys-race), overwritten by the next run.
-About 6 minutes a 2-core pair, 11 a 1-core pair. Never part of CI.
+About 8 minutes a 2-core pair on this machine (11 with --compare-build). Never part of CI.
 """
 import json
 import os
