@@ -14,6 +14,7 @@ if ! dpkg -s libsimbody-dev libtbb-dev libspdlog-dev > /dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y libsimbody-dev libtbb-dev libspdlog-dev > /dev/null
 fi
 mkdir -p "$dir/src-tree"
+# git may report a missing object for a large 3D data file the fetched snapshot lacks: not one taken here.
 git --git-dir="$git_dir" archive --format=tar HEAD CMakeLists.txt CMakePresets.json cmake src PythonScriptStore \
   tests/CMakeLists.txt tests/2d_examples/CMakeLists.txt tests/2d_examples/test_2d_column_collapse |
   tar x -C "$dir/src-tree"
