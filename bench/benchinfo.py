@@ -51,6 +51,8 @@ def machine_info(build=None):
     build_type = cache.get("CMAKE_BUILD_TYPE", "")
     flags = " ".join(x for x in [cache.get("CMAKE_CXX_FLAGS", ""),
                                  cache.get("CMAKE_CXX_FLAGS_" + build_type.upper(), "")] if x)
+    if cache.get("LANDSLIDE_NATIVE_ARCH", "OFF").upper() in ("ON", "TRUE", "1", "YES"):
+        flags += " -march=native"  # the option adds it as a compile option, not to CMAKE_CXX_FLAGS
     mem_kib = 0
     try:
         for line in open("/proc/meminfo"):
