@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "CommandRunner.hpp"
+#include "Scene.hpp"
+#include "pipeline/GrainCalibrationPhase.hpp"
 
 using namespace landslide::testing;
 namespace fs = std::filesystem;
@@ -168,6 +170,31 @@ TEST(LandslideStable, GrainsLargerThanTheMobilisedRegionGetAClearError) {
   EXPECT_NE(r.err.find("too"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "run" / "dem.pvd"));
   fs::remove_all(dir);
+}
+
+// The repose heap that transition.calibrate builds carries the landslide's contact model and every
+// contact coefficient of its grains, whatever keys the schema has (a key left out would calibrate other
+// grains than those that run out), but the keys of the landslide's own surfaces (the channel's sides, the
+// slip surface), which follow the heap's wall friction there. Non-default values, so that a key the heap
+// took from its own defaults shows.
+TEST(LandslideCalibrate, ReposeHeapTakesEveryContactKeyOfTheLandslidesGrains) {
+  using landslide::app::Scene;
+  const Scene slope = Scene::load(std::string(LANDSLIDE_SOURCE_DIR) + "/data/scenes/zienkiewicz_landslide.yaml",
+                                      {"contact.friction=0.37", "contact.rolling_friction=0.11",
+                                       "contact.restitution=0.23", "contact.wall_friction=0.29",
+                                       "contact.slip_surface_friction=0.07", "contact.reference_speed=3.5"});
+  const Scene heap = Scene::parse(landslide::app::grainReposeScene(slope), "the repose heap", {});
+  std::size_t compared = 0;
+  for (const auto& [key, value] : slope.values()) {
+    if (key.rfind("contact.", 0) != 0 || key == "contact.side_wall_friction" || key == "contact.slip_surface_friction")
+      continue;
+    EXPECT_EQ(heap.value(key), value) << key;
+    ++compared;
+  }
+  EXPECT_GE(compared, 12u);
+  // The surfaces' own keys follow the heap's wall friction, not the landslide's slip surface.
+  EXPECT_NEAR(heap.number("contact.slip_surface_friction"), 0.29, 1e-15);
+  EXPECT_NEAR(heap.number("contact.side_wall_friction"), 0.29, 1e-15);
 }
 
 // transition.calibrate: before the fill, the grains' friction is calibrated on a repose heap of the

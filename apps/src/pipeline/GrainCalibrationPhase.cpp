@@ -6,6 +6,9 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "Commands.hpp"
 #include "ReposeCalibration.hpp"
@@ -27,8 +30,6 @@ std::string digest(const std::string& text) {
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
-
-std::string str(const Scene& s, const char* key) { return std::get<std::string>(s.value(key)); }
 
 constexpr const char* kOrigin = "the landslide's grains (transition.calibrate)";
 }  // namespace
@@ -53,6 +54,7 @@ std::string grainReposeScene(const Scene& s) {
   if (!(v_ref > 0.0)) v_ref = 5.0;  // as the landslide's grains take it (landslideDemSettings)
   std::ostringstream y;
   y.precision(17);
+  y << std::boolalpha;
   y << "name: \"grain calibration: repose heap of the landslide's grains\"\n"
     << "solver: dem\n"
     << "dem:\n  setup: repose\n  slice_thickness: " << 3.0 * shapes.major_axis_max
@@ -66,12 +68,21 @@ std::string grainReposeScene(const Scene& s) {
       << "\n  aspect_ratio_c: " << 0.5 * (shapes.aspect_c_min + shapes.aspect_c_max)
       << "\n  blockiness: " << shapes.blockiness << "\n";
   y << "  density: " << fillSolidDensity(s) << "\n  seed: " << std::get<long>(s.value("transition.seed")) << "\n"
-    << "contact:\n  normal: " << str(s, "contact.normal") << "\n  tangential: " << str(s, "contact.tangential")
-    << "\n  rolling: " << str(s, "contact.rolling");
-  for (const char* k : {"friction", "wall_friction", "rolling_friction", "restitution", "youngs_modulus", "poisson_ratio",
-                        "normal_stiffness", "target_overlap", "tangential_stiffness_ratio"})
-    y << "\n  " << k << ": " << s.number(std::string("contact.") + k);
-  y << "\n  reference_speed: " << v_ref << "\n"
+    << "contact:";
+  // Every contact key of the landslide's grains, as the schema resolved it, so that a new contact key
+  // reaches the heap without being listed here; but the keys of the landslide's own surfaces (the
+  // channel's sides, the slip surface), which a heap does not have: there they follow wall_friction.
+  for (const auto& [key, value] : s.values()) {
+    if (key.rfind("contact.", 0) != 0 || key == "contact.side_wall_friction" || key == "contact.slip_surface_friction")
+      continue;
+    y << "\n  " << key.substr(8) << ": ";
+    if (key == "contact.reference_speed") y << v_ref;
+    else std::visit([&y](const auto& x) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(x)>, Polyline>) throw std::logic_error("a polyline contact key");
+      else y << x;
+    }, value);
+  }
+  y << "\n"
     << "loading:\n  gravity: " << s.number("loading.gravity") << "\n"
     << "time:\n  end: 1.0e6\n"
     << "output:\n  interval: 1.0e6\n";
