@@ -32,7 +32,7 @@ if(LANDSLIDE_SANITIZE)
 endif()
 
 # The host's own instruction set (AVX-512, FMA on this project's machines): the SPH column collapse in
-# SPHinXsys's configuration ran 15% faster (bench/README.md, 2026-12-19). Off by default: such a binary
+# SPHinXsys's configuration ran 10-15% faster (bench/README.md, 2026-12-19). Off by default: such a binary
 # runs only on CPUs like the one that built it, and FMA rounds differently, so its outputs are not
 # bitwise those of the reference runs. Global, since Eigen's alignment of fixed-size types follows the
 # instruction set and must agree between every library that passes them.
