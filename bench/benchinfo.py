@@ -87,6 +87,14 @@ def write_result(name, payload, out=None):
     return path
 
 
+def run_command(exe, scene, out, sets):
+    """The command line of `landslide run SCENE --out OUT --force --quiet --set KEY=VALUE ...`."""
+    cmd = [str(exe), "run", str(scene), "--out", str(out), "--force", "--quiet"]
+    for kv in sets:
+        cmd += ["--set", kv]
+    return cmd
+
+
 def cached_run(exe, scene, out, sets, threads=None, echo=False):
     """`landslide run SCENE --set KEY=VALUE ...` into OUT, unless OUT/summary.json is already there (a
     bench run again reuses its runs); returns that summary. threads sets OMP_NUM_THREADS (None: inherited);
@@ -94,9 +102,7 @@ def cached_run(exe, scene, out, sets, threads=None, echo=False):
     out = pathlib.Path(out)
     summary = out / "summary.json"
     if not summary.exists():
-        cmd = [str(exe), "run", str(scene), "--out", str(out), "--force", "--quiet"]
-        for kv in sets:
-            cmd += ["--set", kv]
+        cmd = run_command(exe, scene, out, sets)
         env = dict(os.environ) if threads is None else dict(os.environ, OMP_NUM_THREADS=str(threads))
         if echo:
             print("+", " ".join(cmd), flush=True)

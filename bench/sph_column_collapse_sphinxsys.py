@@ -88,10 +88,8 @@ def profile_difference(a, b):
 
 def run_ours(build, cores, work, runs, label):
     out = work / f"{label}_{cores}"
-    cmd = ["taskset", "-c", cpu_list(cores), str(build / "bin" / "landslide"), "run", str(SCENE), "--out", str(out),
-           "--force", "--quiet", "--threads", str(cores)]
-    for kv in SETS:
-        cmd += ["--set", kv]
+    cmd = ["taskset", "-c", cpu_list(cores)] + benchinfo.run_command(build / "bin" / "landslide", SCENE, out, SETS) + \
+        ["--threads", str(cores)]
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_NUM_THREADS=str(cores)))
     process_s = time.perf_counter() - t0
@@ -140,9 +138,9 @@ def run_sphinxsys(exe, cores, work, runs):
 
 
 def main():
-    o = benchinfo.options("sph_column_collapse_sphinxsys.py", None, ["landslide"],
+    o = benchinfo.options("sph_column_collapse_sphinxsys.py", "/tmp/landslide-sphinxsys-race", ["landslide"],
                           {"--sphinxsys": (Path, None), "--cores": (str, "2"), "--repeat": (int, 1),
-                           "--compare-build": (Path, None), "--runs": (Path, Path("/tmp/landslide-sphinxsys-race"))})
+                           "--compare-build": (Path, None)})
     cores_list = [int(c) for c in o["cores"].split(",")]
     if any(c < 1 or c > (os.cpu_count() or 1) for c in cores_list):
         sys.exit(f"error: --cores {o['cores']}: each count must be 1-{os.cpu_count()}; nothing was written")
@@ -153,7 +151,6 @@ def main():
     if alt is not None and not (alt / "bin" / "landslide").exists():
         sys.exit(f"error: --compare-build {alt}: {alt}/bin/landslide is missing; nothing was written")
     runs = o["runs"]
-    runs.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="sph_column_collapse_sphinxsys_"))
     pairs = []
     for run in range(o["repeat"]):
