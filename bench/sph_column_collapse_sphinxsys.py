@@ -2,7 +2,7 @@
 """Our SPH and SPHinXsys on SPHinXsys's own granular column collapse, side by side (issue 15's race).
 
     bench/sph_column_collapse_sphinxsys.py [OUT] [--sphinxsys EXE] [--cores 1,2] [--repeat R] [--build DIR]
-                                           [--compare-build DIR] [--runs DIR]
+                                           [--compare-build DIR] [--bracket] [--concurrent] [--runs DIR]
 
 The case is SPHinXsys's tests/2d_examples/test_2d_column_collapse: a 0.2 x 0.1 m column in a 0.5 x 0.15 m
 tank, dx 0.002 m (5,000 soil particles), h 1.3 dx, Wendland C2, rho 2040 kg/m^3, E 5.84 MPa, nu 0.3,
@@ -17,9 +17,15 @@ rule, `summary.json`'s runout), and the two deposits' surfaces are compared bin 
 the tank: profile_difference, largest and RMS. Our walls are no-slip, as SPHinXsys's act (see SETS).
 --compare-build runs a second build of ours in each pair too (another
 compiler or flags, e.g. LANDSLIDE_NATIVE_ARCH), so its ratio is measured in the same period of the host.
+--concurrent (with --cores 1) runs SPHinXsys on one CPU while ours runs again and again on the other, then
+the two swapped: both codes see the host at the same moments, and the ratio takes the median of ours'
+runs beside each SPHinXsys run (about 20 minutes a repeat).
+--bracket runs ours again after SPHinXsys in each pair (ours_after), and the pair's ratio_per_core is the
+mean of the two ratios (ratio_per_core_before, ratio_per_core_after kept): the host's speed drifts by a
+third within the minutes of one pair, and a run on each side of SPHinXsys's shows and halves that drift.
 Writes OUT/sph_column_collapse_sphinxsys.json (default bench/results); each code's particle state at
 0.8 s is kept in --runs (default /tmp/landslide-sphinxsys-race), overwritten by the next run.
-About 8 minutes a 2-core pair on this machine (11 with --compare-build). Never part of CI.
+About 8 minutes a 2-core pair on this machine (11 with --compare-build or --bracket). Never part of CI.
 """
 import json
 import os
@@ -86,18 +92,30 @@ def profile_difference(a, b):
     return {"max_m": max(abs(x) for x in d), "rms_m": (sum(x * x for x in d) / len(d)) ** 0.5, "bins": len(d)}
 
 
-def run_ours(build, cores, work, runs, label):
+def run_ours(build, cores, work, runs, label, cpus=None, stop=None):
+    """One run of ours on `cores` threads pinned to `cpus` (default the first `cores` CPUs). With `stop`
+    (a function), the run is killed and None returned once stop() holds before it ends."""
     out = work / f"{label}_{cores}"
-    cmd = ["taskset", "-c", cpu_list(cores)] + benchinfo.run_command(build / "bin" / "landslide", SCENE, out, SETS) + \
+    cmd = ["taskset", "-c", cpus or cpu_list(cores)] + benchinfo.run_command(build / "bin" / "landslide", SCENE, out, SETS) + \
         ["--threads", str(cores)]
     t0 = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_NUM_THREADS=str(cores)))
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_NUM_THREADS=str(cores)))
+    while proc.poll() is None:
+        if stop is not None and stop():
+            proc.kill()
+            proc.wait()
+            shutil.rmtree(out, ignore_errors=True)
+            return None
+        time.sleep(0.2)
+    if proc.returncode != 0:
+        raise SystemExit(f"error: {' '.join(cmd)} exited with {proc.returncode}")
     process_s = time.perf_counter() - t0
     s = json.loads((out / "summary.json").read_text())
     snapshots = sorted((out / "sph").glob("sph_*.vtu"))
     points = points_of(snapshots[-1])
     shutil.copy(snapshots[-1], runs / f"{label}_{cores}_cores_final.vtu")
-    row = {"code": "landslide", "build": str(build), "cores": cores, "soil_particles": s["particles"]["soil"], "steps": s["steps"],
+    row = {"code": "landslide", "build": str(build), "cores": cores, "cpus": cpus or cpu_list(cores),
+           "soil_particles": s["particles"]["soil"], "steps": s["steps"],
            "wall_time_s": s["wall_time_s"], "process_wall_s": process_s, "simulated_time_s": s["simulated_time_s"],
            "particle_steps_per_second": s["particle_steps_per_second"],
            "normalised_runout": s["runout"]["normalised"], "outermost_normalised_runout": outermost_runout(points),
@@ -106,41 +124,87 @@ def run_ours(build, cores, work, runs, label):
     return row
 
 
-def run_sphinxsys(exe, cores, work, runs):
-    """SPHinXsys's case as built, in a fresh working directory (its output/ and the input/ its regression
-    check reads); its own 'Total wall time for computation' leaves out its output writes."""
+def start_sphinxsys(exe, cores, work, cpus=None):
+    """SPHinXsys's case as built, started in a fresh working directory (its output/ and the input/ its
+    regression check reads), its output into a file there."""
     run_dir = work / f"sphinxsys_{cores}"
     shutil.rmtree(run_dir, ignore_errors=True)
     run_dir.mkdir(parents=True)
     if (exe.parent / "input").is_dir():
         shutil.copytree(exe.parent / "input", run_dir / "input")
-    t0 = time.perf_counter()
-    p = subprocess.run(["taskset", "-c", cpu_list(cores), str(exe)], cwd=run_dir, capture_output=True, text=True)
-    process_s = time.perf_counter() - t0
-    m = re.search(r"Total wall time for computation: ([0-9.]+) seconds", p.stdout)
+    log = open(run_dir / "stdout.txt", "w")
+    proc = subprocess.Popen(["taskset", "-c", cpus or cpu_list(cores), str(exe)], cwd=run_dir, stdout=log,
+                            stderr=subprocess.STDOUT, text=True)
+    return {"proc": proc, "dir": run_dir, "log": log, "t0": time.perf_counter(), "cores": cores, "cpus": cpus or cpu_list(cores)}
+
+
+def finish_sphinxsys(run, runs):
+    """Waits for a started SPHinXsys run and reads it: its own 'Total wall time for computation' (which
+    leaves out its output writes), its steps and its particle state at 0.8 s."""
+    proc, run_dir, cores = run["proc"], run["dir"], run["cores"]
+    proc.wait()
+    process_s = time.perf_counter() - run["t0"]
+    run["log"].close()
+    stdout = (run_dir / "stdout.txt").read_text(errors="replace")
+    m = re.search(r"Total wall time for computation: ([0-9.]+) seconds", stdout)
     if not m:
-        raise SystemExit(f"error: SPHinXsys printed no wall time (exit {p.returncode}):\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
+        raise SystemExit(f"error: SPHinXsys printed no wall time (exit {proc.returncode}):\n{stdout[-4000:]}")
     # It prints the step every 500 steps (N=..., Time = ..., dt = ...); the steps after the last line are
     # the time left over the last step size.
-    lines = re.findall(r"N=(\d+)\s+Time = ([0-9.]+)\s+dt = ([0-9.eE+-]+)", p.stdout)
+    lines = re.findall(r"N=(\d+)\s+Time = ([0-9.]+)\s+dt = ([0-9.eE+-]+)", stdout)
     n_last, t_last, dt_last = int(lines[-1][0]), float(lines[-1][1]), float(lines[-1][2])
     steps = n_last + round((END - t_last) / dt_last)
     soil = sorted((run_dir / "output").glob("GranularBody_*.vtp"), key=lambda f: int(re.sub(r"\D", "", f.stem) or 0))
     points = points_of(soil[-1])
     shutil.copy(soil[-1], runs / f"sphinxsys_{cores}_cores_final.vtp")
     wall = float(m.group(1))
-    row = {"code": "sphinxsys", "cores": cores, "soil_particles": int(points.shape[0]), "steps": steps,
+    row = {"code": "sphinxsys", "cores": cores, "cpus": run["cpus"], "soil_particles": int(points.shape[0]), "steps": steps,
            "wall_time_s": wall, "process_wall_s": process_s, "particle_steps_per_second": points.shape[0] * steps / wall,
            "outermost_normalised_runout": outermost_runout(points), "surface_profile_m": surface_profile(points),
-           "exit_status": p.returncode}
+           "exit_status": proc.returncode}
     shutil.rmtree(run_dir, ignore_errors=True)
     return row
+
+
+def run_sphinxsys(exe, cores, work, runs):
+    return finish_sphinxsys(start_sphinxsys(exe, cores, work), runs)
+
+
+def concurrent_pair(o, exe, work, runs, run, sx_cpu, ours_cpu):
+    """SPHinXsys on one CPU while ours runs again and again on the other, one thread each: both codes see
+    the same host at the same time. Ours' runs that SPHinXsys's end cut short are dropped; the ratio takes
+    the median of ours' complete runs."""
+    sx = start_sphinxsys(exe, 1, work, sx_cpu)
+    ours_runs = []
+    while sx["proc"].poll() is None:
+        r = run_ours(o["build"], 1, work, runs, "ours", ours_cpu, stop=lambda: sx["proc"].poll() is not None)
+        if r is not None:
+            ours_runs.append(r)
+    sx_row = finish_sphinxsys(sx, runs)
+    if not ours_runs:
+        raise SystemExit("error: no run of ours ended while SPHinXsys ran; nothing was written")
+    ranked = sorted(ours_runs, key=lambda r: r["particle_steps_per_second"])
+    median = ranked[len(ranked) // 2]
+    ratios = [r["particle_steps_per_second"] / sx_row["particle_steps_per_second"] for r in ours_runs]
+    pair = {"run": run, "cores": 1, "mode": "concurrent", "sphinxsys_cpu": sx_cpu, "ours_cpu": ours_cpu,
+            "ours": median, "ours_runs": ours_runs, "sphinxsys": sx_row,
+            "ratio_per_core": median["particle_steps_per_second"] / sx_row["particle_steps_per_second"],
+            "ratio_per_core_of_each_run": ratios,
+            "ratio_time_to_solution": sx_row["wall_time_s"] / median["wall_time_s"],
+            "profile_difference": profile_difference(median["surface_profile_m"], sx_row["surface_profile_m"])}
+    walls = ", ".join("{:.1f}".format(r["wall_time_s"]) for r in ours_runs)
+    each = ", ".join("{:.2f}".format(x) for x in ratios)
+    print(f"concurrent, SPHinXsys on CPU {sx_cpu} ({sx_row['wall_time_s']:.1f} s, "
+          f"{sx_row['particle_steps_per_second'] / 1e6:.2f} M per core), ours on CPU {ours_cpu}: "
+          f"{len(ours_runs)} runs, {walls} s, median {median['particle_steps_per_second'] / 1e6:.2f} M per core; "
+          f"ours / SPHinXsys per particle-step {pair['ratio_per_core']:.2f} (each run {each})", flush=True)
+    return pair
 
 
 def main():
     o = benchinfo.options("sph_column_collapse_sphinxsys.py", "/tmp/landslide-sphinxsys-race", ["landslide"],
                           {"--sphinxsys": (Path, None), "--cores": (str, "2"), "--repeat": (int, 1),
-                           "--compare-build": (Path, None)})
+                           "--compare-build": (Path, None), "--bracket": (None, False), "--concurrent": (None, False)})
     cores_list = [int(c) for c in o["cores"].split(",")]
     if any(c < 1 or c > (os.cpu_count() or 1) for c in cores_list):
         sys.exit(f"error: --cores {o['cores']}: each count must be 1-{os.cpu_count()}; nothing was written")
@@ -150,10 +214,17 @@ def main():
     alt = o["compare_build"]
     if alt is not None and not (alt / "bin" / "landslide").exists():
         sys.exit(f"error: --compare-build {alt}: {alt}/bin/landslide is missing; nothing was written")
+    if o["concurrent"] and (exe is None or cores_list != [1] or (os.cpu_count() or 1) < 2 or alt is not None or o["bracket"]):
+        sys.exit("error: --concurrent runs one thread of each code at once on CPUs 0 and 1: it takes --sphinxsys, "
+                 "--cores 1 and no --compare-build or --bracket, on a machine of 2 CPUs or more; nothing was written")
     runs = o["runs"]
     work = Path(tempfile.mkdtemp(prefix="sph_column_collapse_sphinxsys_"))
     pairs = []
     for run in range(o["repeat"]):
+        if o["concurrent"]:  # each code on each CPU in turn: a difference between the two CPUs cancels
+            pairs.append(concurrent_pair(o, exe, work, runs, run, "1", "0"))
+            pairs.append(concurrent_pair(o, exe, work, runs, run, "0", "1"))
+            continue
         for cores in cores_list:
             ours = run_ours(o["build"], cores, work, runs, "ours")
             pair = {"run": run, "cores": cores, "ours": ours}
@@ -174,6 +245,15 @@ def main():
                     pair["compare_build_ratio_per_core"] = (pair["ours_compare_build"]["particle_steps_per_second"] /
                                                             sx["particle_steps_per_second"])
                     line += f"; compare build / SPHinXsys {pair['compare_build_ratio_per_core']:.2f}"
+                if o["bracket"]:
+                    # Ours again after SPHinXsys: the host's speed drifts by a third within minutes, and the
+                    # mean of the two runs that bracket SPHinXsys's is what the ratio takes.
+                    after = run_ours(o["build"], cores, work, runs, "ours_after")
+                    pair["ours_after"] = after
+                    pair["ratio_per_core_before"] = pair["ratio_per_core"]
+                    pair["ratio_per_core_after"] = after["particle_steps_per_second"] / sx["particle_steps_per_second"]
+                    pair["ratio_per_core"] = 0.5 * (pair["ratio_per_core_before"] + pair["ratio_per_core_after"])
+                    pair["ratio_time_to_solution"] = sx["wall_time_s"] / (0.5 * (ours["wall_time_s"] + after["wall_time_s"]))
                 pair["profile_difference"] = profile_difference(ours["surface_profile_m"], sx["surface_profile_m"])
                 line += (f"\n  SPHinXsys {sx['wall_time_s']:.1f} s, {sx['steps']} steps, "
                          f"{sx['particle_steps_per_second'] / cores / 1e6:.2f} M per core, outermost run-out "
@@ -181,6 +261,12 @@ def main():
                          f"{pair['ratio_per_core']:.2f}, in time to 0.8 s {pair['ratio_time_to_solution']:.2f}; "
                          f"deposit surfaces {pair['profile_difference']['rms_m'] * 1e3:.1f} mm RMS apart "
                          f"(largest {pair['profile_difference']['max_m'] * 1e3:.1f} mm)")
+                if o["bracket"]:
+                    after = pair["ours_after"]
+                    line += (f"\n  ours again {after['wall_time_s']:.1f} s, "
+                             f"{after['particle_steps_per_second'] / cores / 1e6:.2f} M per core; ratio before "
+                             f"{pair['ratio_per_core_before']:.2f}, after {pair['ratio_per_core_after']:.2f}, mean "
+                             f"{pair['ratio_per_core']:.2f}")
             print(line, flush=True)
             pairs.append(pair)
     shutil.rmtree(work, ignore_errors=True)
