@@ -51,7 +51,7 @@ nlohmann::json failureJson(const SphSolver& solver) {
 // A dynamic run (a column collapse, a released slope): the soil mass's extent from the back wall
 // (x of the surface's first point) and its height above the base, at the start and now, by the same
 // deposit-front rule as the DEM's (core/coupling), each particle spanning its spacing.
-nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
+nlohmann::json dynamicRunoutJson(const SphSolver& solver, double front_thickness) {
   const ParticleSet& p = solver.particles();
   const SolverSettings& st = solver.settings();
   const double dx = st.discretisation.spacing;
@@ -69,7 +69,7 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
     }
     // Masses are per metre in plane strain, per slice in 3D.
     const double slice = solver.domain().dimension == 3 ? solver.domain().width : 1.0;
-    const coupling::DepositFront f = coupling::depositFront(std::move(bodies), dx, slice);
+    const coupling::DepositFront f = coupling::depositFront(std::move(bodies), dx, slice, front_thickness);
     return Extent{f.x - x0, top - base, f.detached};
   };
   const Extent start = extent(p.initial_position), now = extent(p.position);
@@ -77,7 +77,11 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver) {
   const std::size_t detached = now.detached;
   const double a = L0 > 0 ? H0 / L0 : 0.0;
   auto orNull = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-  return {{"runout", {{"initial_length_m", L0}, {"final_length_m", L}, {"normalised", L0 > 0 ? (L - L0) / L0 : 0.0}}},
+  return {{"runout",
+           {{"initial_length_m", L0},
+            {"final_length_m", L},
+            {"normalised", L0 > 0 ? (L - L0) / L0 : 0.0},
+            {"front_thickness_m", coupling::frontThickness(dx, front_thickness)}}},
           {"deposit",
            {{"final_height_m", H}, {"initial_height_m", H0}, {"aspect_ratio", a}, {"detached_particles", detached}}},
           {"references",
@@ -271,7 +275,7 @@ RunOutcome runSphScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   if (fs::exists(dir / "checkpoint_gravity.h5")) summary["gravity_checkpoint"] = (dir / "checkpoint_gravity.h5").string();
   if (settings.loading.mode == LoadingMode::TwoStage) summary["failure"] = failureJson(solver);
   if (settings.loading.mode == LoadingMode::Dynamic) {
-    summary.update(dynamicRunoutJson(solver));
+    summary.update(dynamicRunoutJson(solver, scene.number("runout.front_thickness")));
     summary["rest"] = {{"reached", solver.restTime().has_value()},
                        {"time_s", solver.restTime() ? nlohmann::json(*solver.restTime()) : nlohmann::json(nullptr)}};
   }

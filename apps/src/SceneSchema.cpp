@@ -142,6 +142,10 @@ std::vector<KeySpec> buildKeys() {
                        "runout.method sph: at rest once the mass-weighted mean speed of the soil stays below this for "
                        "time.rest_window"));
   k.push_back(positive("runout.output_interval", "0.25", "s", "simulated time between DEM snapshots (dem.pvd)"));
+  k.push_back(number("runout.front_thickness", "0", 0.0, std::nullopt, "m",
+                     "the thinnest deposit counted in the run-out's front: a bin of two body sizes is deposit while "
+                     "its solid thickness is at least this or a quarter of the body size (grain diameter, SPH "
+                     "spacing), whichever is larger; 0: the quarter size"));
   k.push_back(positive("transition.major_axis_min", "0.25", "m", "grain major axis 2a uniform from this ..."));
   k.push_back(positive("transition.major_axis_max", "0.50", "m", "... to this (paper: 0.25-0.50 m)"));
   k.push_back(number("transition.aspect_ratio_b_min", "0.8", 0.2, 1.0, "", "b/a uniform from this ..."));

@@ -1,7 +1,8 @@
 // The SPH column collapse scene through `landslide run` (data/scenes/column_collapse.yaml, Bui et al.
 // 2008, a = 0.5): it runs to rest, reports run-out and deposit as the DEM column does, the column's
 // top at the back wall keeps its height (a < 0.65: the back of the column never moves, Lube et al.
-// 2005), the soil stays in the tank; and a surface polyline that runs backwards is refused.
+// 2005), the soil stays in the tank, runout.front_thickness leaves a thinner sheet out of the front;
+// and a surface polyline that runs backwards is refused.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -35,6 +36,19 @@ TEST(SphColumnCollapse, RunsToRestWithTheTopAtTheBackWallKeptAndTheMassInTheTank
   EXPECT_LE(L, 0.5 + 1e-9);
   EXPECT_NEAR(run["normalised"].get<double>(), (L - 0.2) / 0.2, 1e-9);
   EXPECT_NEAR(s["references"]["lube_2005_normalised_runout"].get<double>(), 0.6, 1e-12);
+  EXPECT_NEAR(run["front_thickness_m"].get<double>(), 0.25 * 0.005, 1e-12);  // a quarter spacing
+  // runout.front_thickness: a front that counts only deposit 10 mm thick (two spacings) or more leaves
+  // the spreading sheet out (one particle thick, 5 mm): a shorter run-out, still past the column.
+  const auto r2 = runLandslide("run " + kScene + " --out " + (scratch / "thick").string() +
+                                   " --quiet --set runout.front_thickness=0.01",
+                               scratch);
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  const auto s2 = nlohmann::json::parse(readAll(scratch / "thick" / "summary.json"));
+  EXPECT_NEAR(s2["runout"]["front_thickness_m"].get<double>(), 0.01, 1e-12);
+  const double L2 = s2["runout"]["final_length_m"].get<double>();
+  EXPECT_LT(L2, L - 0.01);
+  EXPECT_GT(L2, 0.25);
+  EXPECT_GT(s2["deposit"]["detached_particles"].get<double>(), dep["detached_particles"].get<double>());
   std::filesystem::remove_all(scratch);
 }
 
@@ -53,6 +67,10 @@ TEST(SphColumnCollapse, SurfaceRunningBackwardsIsRefusedNamingTheKey) {
                                scratch);
   EXPECT_EQ(r3.status, 2);
   EXPECT_NE(r3.err.find("three points on one vertical"), std::string::npos) << r3.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const auto r4 = runLandslide("run " + kScene + " --out " + out.string() + " --set runout.front_thickness=-0.01", scratch);
+  EXPECT_EQ(r4.status, 2);
+  EXPECT_NE(r4.err.find("runout.front_thickness"), std::string::npos) << r4.err;
   EXPECT_FALSE(std::filesystem::exists(out));
   std::filesystem::remove_all(scratch);
 }

@@ -185,3 +185,23 @@ TEST(DepositFront, EndsWhereTheDepositThinsBelowAQuarterGrainWhateverTheSliceThi
   for (double x = 0.5 * dx; x < 0.3; x += dx) sheet.push_back({x - 0.5 * dx, x + 0.5 * dx, dx * dx});
   EXPECT_NEAR(coupling::depositFront(sheet, dx, 1.0).x, 0.3, dx);
 }
+
+// runout.front_thickness: a continuum's deposit four particles thick to x = 0.2 m with a sheet one particle
+// thick beyond it to 0.3 m. The quarter-spacing rule takes the sheet for deposit; a thinnest deposit of
+// two spacings ends the front where the thick part does, and counts the sheet's particles as detached;
+// a thickness under the quarter spacing changes nothing.
+TEST(DepositFront, AThinnestDepositInMetresLeavesOutASheetThinnerThanIt) {
+  const double dx = 0.005;
+  std::vector<coupling::FrontBody> b;
+  for (double x = 0.5 * dx; x < 0.2; x += dx)
+    for (int layer = 0; layer < 4; ++layer) b.push_back({x - 0.5 * dx, x + 0.5 * dx, dx * dx});
+  std::size_t sheet = 0;
+  for (double x = 0.2 + 0.5 * dx; x < 0.3; x += dx, ++sheet) b.push_back({x - 0.5 * dx, x + 0.5 * dx, dx * dx});
+  EXPECT_NEAR(coupling::depositFront(b, dx, 1.0).x, 0.3, dx);
+  EXPECT_NEAR(coupling::depositFront(b, dx, 1.0, 0.1 * dx).x, 0.3, dx);
+  const coupling::DepositFront f = coupling::depositFront(b, dx, 1.0, 2.0 * dx);
+  EXPECT_NEAR(f.x, 0.2, dx);
+  EXPECT_NEAR(static_cast<double>(f.detached), static_cast<double>(sheet), 2.0);
+  EXPECT_NEAR(coupling::frontThickness(dx, 0.0), 0.25 * dx, 1e-15);
+  EXPECT_NEAR(coupling::frontThickness(dx, 2.0 * dx), 2.0 * dx, 1e-15);
+}

@@ -180,11 +180,12 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
   };
   auto wall_last = std::chrono::steady_clock::now();
   const double max_time = scene.number("runout.max_time");
+  const double front_thickness = scene.number("runout.front_thickness");
   auto after = [&](const dem::DemSolver& s) {
     k.pair_contact_steps += double(s.diagnostics().pair_contacts);
     k.narrow_iterations += double(s.diagnostics().narrow_phase_iterations);
     if (s.time() + 1e-12 >= k.next_history) {
-      const double fx = coupling::depositFront(s.particles(), d_mean, W).x;
+      const double fx = coupling::depositFront(s.particles(), d_mean, W, front_thickness).x;
       const double v = meanSpeed(s.particles());
       const double vf = frontSpeed(s.particles());
       k.front_speed_max = std::max(k.front_speed_max, vf);

@@ -38,8 +38,9 @@ PhaseRecord DepositPhase::run(RunContext& c) {
   const TransitionArtifact& t = *c.transition;
   const RunoutArtifact& a = *c.runout;
   const double d_mean = grainShapes(c.scene).meanEquivalentDiameter();
-  const coupling::DepositMeasures m =
-      coupling::measureDeposit(a.grains, t.ground, t.slip.points.front(), t.slice_thickness, 2.0 * d_mean);
+  const double front_thickness = c.scene.number("runout.front_thickness");
+  const coupling::DepositMeasures m = coupling::measureDeposit(a.grains, t.ground, t.slip.points.front(),
+                                                               t.slice_thickness, 2.0 * d_mean, front_thickness);
   PhaseRecord r{"deposit", t.failure_time + a.duration, t.failure_time + a.duration, 0.0, a.grains.size(),
                 "completed"};
   recordDeposit(c, m,
@@ -48,6 +49,7 @@ PhaseRecord DepositPhase::run(RunContext& c) {
                  {"mean_speed_4s_after_failure_m_s", a.mean_speed_at_4s},
                  {"time_to_rest_s", a.at_rest ? nlohmann::json(a.duration) : nlohmann::json(nullptr)},
                  {"at_rest", a.at_rest},
+                 {"front_thickness_m", coupling::frontThickness(d_mean, front_thickness)},
                  {"detached_grains", m.detached}});
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

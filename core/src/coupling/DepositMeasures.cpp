@@ -34,16 +34,18 @@ double frontMaterialSpeed(const std::vector<Vec3>& position, const std::vector<V
   return m > 0 ? mv / m : 0.0;
 }
 
-DepositFront depositFront(const dem::DemParticles& p, double size, double slice) {
+double frontThickness(double size, double min_thickness) { return std::max(0.25 * size, min_thickness); }
+
+DepositFront depositFront(const dem::DemParticles& p, double size, double slice, double min_thickness) {
   std::vector<FrontBody> bodies(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double front = frontOf(p, i);
     bodies[i] = {2.0 * p.position[i].x() - front, front, p.shape[i].volume()};
   }
-  return depositFront(std::move(bodies), size, slice);
+  return depositFront(std::move(bodies), size, slice, min_thickness);
 }
 
-DepositFront depositFront(std::vector<FrontBody> bodies, double size, double slice) {
+DepositFront depositFront(std::vector<FrontBody> bodies, double size, double slice, double min_thickness) {
   // By centre, so that the order (and the result) is the one the bodies' positions give.
   const auto centre = [](const FrontBody& b) { return 0.5 * (b.back + b.front); };
   std::sort(bodies.begin(), bodies.end(), [&](const auto& a, const auto& b) { return centre(a) < centre(b); });
@@ -53,7 +55,8 @@ DepositFront depositFront(std::vector<FrontBody> bodies, double size, double sli
   const std::size_t n = bodies.size(), median = n / 2;
   // Bins two sizes wide, so that a lattice (an SPH column at the start) never leaves one empty.
   const double bin_width = 2.0 * size;
-  const double x0 = centre(bodies[median]), least = 0.25 * size * bin_width * slice;  // volume a bin at least
+  const double x0 = centre(bodies[median]);
+  const double least = frontThickness(size, min_thickness) * bin_width * slice;  // volume a bin at least
   std::size_t k = median, kept = median;
   double front = bodies[median].front;
   for (long bin = 0; k < n; ++bin) {
@@ -71,21 +74,21 @@ DepositFront depositFront(std::vector<FrontBody> bodies, double size, double sli
 }
 
 DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& ground, const Point2& crown,
-                               double slice, double bin) {
+                               double slice, double bin, double min_thickness) {
   std::vector<DepositBody> bodies(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double front = frontOf(p, i);
     bodies[i] = {p.position[i].x(), 2.0 * p.position[i].x() - front, front, topOf(p, i), p.mass[i], p.shape[i].volume()};
   }
-  return measureDeposit(bodies, ground, crown, slice, bin);
+  return measureDeposit(bodies, ground, crown, slice, bin, min_thickness);
 }
 
 DepositMeasures measureDeposit(const std::vector<DepositBody>& bodies, const RunoutGround& ground,
-                               const Point2& crown, double slice, double bin) {
+                               const Point2& crown, double slice, double bin, double min_thickness) {
   DepositMeasures m;
   std::vector<FrontBody> front_bodies(bodies.size());
   for (std::size_t i = 0; i < bodies.size(); ++i) front_bodies[i] = {bodies[i].back, bodies[i].front, bodies[i].volume};
-  const DepositFront f = depositFront(std::move(front_bodies), 0.5 * bin, slice);
+  const DepositFront f = depositFront(std::move(front_bodies), 0.5 * bin, slice, min_thickness);
   m.front_x = f.x;
   m.detached = f.detached;
   m.runout_distance = f.x - ground.lower_exit_x;

@@ -18,7 +18,10 @@ namespace landslide::coupling {
 // less than half covered. By volume, the rule does not depend on the slice's thickness, as a rule on the
 // gaps between grains along x did (a thicker slice has more grains a bin, and its sparse tail closed up
 // into "continuous" mass: a = 1 ran out 2.15, 2.6 and 3.6 L0 in slices 4, 10 and 20 grains thick).
-// Bodies beyond the front are counted as detached.
+// Bodies beyond the front are counted as detached. `min_thickness` (m), where larger than the quarter size,
+// is the thinnest deposit counted instead: a continuum's spreading sheet is one or two particles thick at
+// any spacing, so the quarter spacing follows it as the spacing shrinks, and a thickness fixed in metres
+// measures the same deposit at every spacing (runout.front_thickness).
 struct DepositFront {
   double x = 0.0;
   std::size_t detached = 0;
@@ -27,8 +30,10 @@ struct FrontBody {
   double back = 0.0, front = 0.0;  // x extent
   double volume = 0.0;             // solid volume (m^3; SPH in plane strain: per `slice` of 1 m)
 };
-DepositFront depositFront(std::vector<FrontBody> bodies, double size, double slice);
-DepositFront depositFront(const dem::DemParticles& p, double size, double slice);
+DepositFront depositFront(std::vector<FrontBody> bodies, double size, double slice, double min_thickness = 0.0);
+DepositFront depositFront(const dem::DemParticles& p, double size, double slice, double min_thickness = 0.0);
+// The solid thickness a bin must reach to count as deposit: a quarter of `size`, or min_thickness if larger.
+double frontThickness(double size, double min_thickness);
 
 struct DepositProfile {
   double x0 = 0.0, bin = 1.0;
@@ -47,16 +52,17 @@ struct DepositMeasures {
 };
 
 // `crown` is the upper end of the slip surface (the top of the failed mass), `slice` the DEM slice
-// thickness, `bin` the profile's bin width (two grains); the front's bins are half of it.
+// thickness, `bin` the profile's bin width (two grains); the front's bins are half of it; min_thickness
+// as for depositFront.
 DepositMeasures measureDeposit(const dem::DemParticles& p, const RunoutGround& ground, const Point2& crown,
-                               double slice, double bin);
+                               double slice, double bin, double min_thickness = 0.0);
 // The same on any bodies (SPH particles: x -+ dx/2, top y + dx/2), so a continuum run-out is measured
 // as the grains' is.
 struct DepositBody {
   double x = 0.0, back = 0.0, front = 0.0, top = 0.0, mass = 0.0, volume = 0.0;
 };
 DepositMeasures measureDeposit(const std::vector<DepositBody>& bodies, const RunoutGround& ground,
-                               const Point2& crown, double slice, double bin);
+                               const Point2& crown, double slice, double bin, double min_thickness = 0.0);
 
 // The speed of a run-out's front: the mass-weighted mean speed of the `leading` bodies furthest in +x
 // among the first `count` of `position`/`velocity`/`mass` (at least one). The gap-rule front jumps when a
