@@ -6,7 +6,9 @@
 # end wall. Writes OUTDIR/<case>/ runs, bench/results/sph_column_collapse.json and prints the table.
 # Runs already in OUTDIR (its summary.json there) are reused, so a sweep resumes or extends. SPACINGS and
 # ASPECTS (environment, space-separated) choose the cases: SPACINGS="0.01 0.005 0.0025 0.00125" adds
-# H0/dx = 80 (about 20 more minutes). Each aspect ratio's run-outs at halving spacings give the observed
+# H0/dx = 80 (about 20 more minutes); RESULT names the result file (default sph_column_collapse), for a
+# sweep with other --set values (e.g. --set runout.front_thickness=0.005) beside the default one.
+# Each aspect ratio's run-outs at halving spacings give the observed
 # order of convergence and a Richardson estimate of the converged run-out (in the JSON's convergence).
 # Usage: bench/sph_column_collapse_sweep.sh OUTDIR [EXTRA --set ...]   (about 15 minutes on 2 cores)
 set -euo pipefail
@@ -27,8 +29,8 @@ for a in ${ASPECTS:-0.5 1 2}; do
       --set sph.spacing="$dx" --set time.end=3 --set output.interval=0.1 "$@" > /dev/null || true
   done
 done
-/usr/bin/python3 - "$out" <<'PY'
-import json, math, sys, pathlib
+/usr/bin/python3 - "$out" "$@" <<'PY'
+import json, math, os, sys, pathlib
 sys.path.insert(0, "bench")
 import benchinfo
 out = pathlib.Path(sys.argv[1])
@@ -39,8 +41,10 @@ for d in sorted(out.iterdir()):
         continue
     s = json.loads(f.read_text())
     r, dep, ref = s["runout"], s["deposit"], s["references"]
-    rows.append({"case": d.name, "aspect_ratio": dep["aspect_ratio"], "spacing_m": s["scene"]["sph"]["spacing"],
+    # The case's nominal aspect ratio (its name): the measured one differs in the last digits with spacing.
+    rows.append({"case": d.name, "case_aspect_ratio": float(d.name.split("_")[0][1:]), "aspect_ratio": dep["aspect_ratio"], "spacing_m": s["scene"]["sph"]["spacing"],
                  "normalised_runout": r["normalised"], "final_length_m": r["final_length_m"],
+                 "front_thickness_m": r.get("front_thickness_m"),
                  "final_height_m": dep["final_height_m"], "height_ratio": dep["initial_height_m"] / dep["final_height_m"],
                  "lube_2005": ref["lube_2005_normalised_runout"], "lajeunesse_2005": ref["lajeunesse_2005_normalised_runout"],
                  "nguyen_runout_ratio": ref["nguyen_runout_ratio"], "nguyen_height_ratio": ref["nguyen_height_ratio"],
@@ -51,8 +55,8 @@ for d in sorted(out.iterdir()):
 # differences' ratio r, the observed order log2(1/r), and the Richardson estimate finest + last difference
 # r / (1 - r) (only where the differences shrink, 0 < r < 1).
 convergence = []
-for a in sorted({x["aspect_ratio"] for x in rows}):
-    runs = sorted((x for x in rows if x["aspect_ratio"] == a), key=lambda x: -x["spacing_m"])
+for a in sorted({x["case_aspect_ratio"] for x in rows}):
+    runs = sorted((x for x in rows if x["case_aspect_ratio"] == a), key=lambda x: -x["spacing_m"])
     values = [x["normalised_runout"] for x in runs]
     c = {"aspect_ratio": a, "spacings_m": [x["spacing_m"] for x in runs], "normalised_runouts": values,
          "difference_ratios": [], "observed_orders": [], "richardson_normalised_runout": None}
@@ -65,10 +69,11 @@ for a in sorted({x["aspect_ratio"] for x in rows}):
     if r is not None and 0.0 < r < 1.0:
         c["richardson_normalised_runout"] = values[-1] + (values[-1] - values[-2]) * r / (1.0 - r)
     convergence.append(c)
-benchinfo.write_result("sph_column_collapse", {"bench": "sph_column_collapse", "runs": rows, "convergence": convergence})
+name = os.environ.get("RESULT", "sph_column_collapse")
+benchinfo.write_result(name, {"bench": "sph_column_collapse", "sets": sys.argv[2:], "runs": rows, "convergence": convergence})
 fmt = lambda v: "  n/a" if v is None else f"{v:5.2f}"
 print(f"{'a':>4s} {'dx m':>7s} {'(L-L0)/L0':>9s} {'Lube':>5s} {'Laj':>5s} {'L/L0':>5s} {'Nguyen':>6s} {'H0/Hinf':>7s} {'Nguyen':>6s} {'rest s':>6s} {'N':>6s} {'p-steps/s':>9s} {'wall s':>6s}")
-for x in sorted(rows, key=lambda x: (x["aspect_ratio"], -x["spacing_m"])):
+for x in sorted(rows, key=lambda x: (x["case_aspect_ratio"], -x["spacing_m"])):
     print(f"{x['aspect_ratio']:4.1f} {x['spacing_m']:7.4f} {x['normalised_runout']:9.2f} {fmt(x['lube_2005'])} {fmt(x['lajeunesse_2005'])} "
           f"{x['normalised_runout'] + 1:5.2f} {fmt(x['nguyen_runout_ratio']):>6s} {x['height_ratio']:7.2f} {fmt(x['nguyen_height_ratio']):>6s} "
           f"{(x['rest_time_s'] or float('nan')):6.2f} {x['soil_particles']:6d} {x['particle_steps_per_second']:9.3g} {x['wall_time_s']:6.0f}")
