@@ -20,8 +20,9 @@ namespace landslide::coupling {
 // into "continuous" mass: a = 1 ran out 2.15, 2.6 and 3.6 L0 in slices 4, 10 and 20 grains thick).
 // Bodies beyond the front are counted as detached. `min_thickness` (m), where larger than the quarter size,
 // is the thinnest deposit counted instead: a continuum's spreading sheet is one or two particles thick at
-// any spacing, so the quarter spacing follows it as the spacing shrinks, and a thickness fixed in metres
-// measures the same deposit at every spacing (runout.front_thickness).
+// any spacing, so the quarter spacing follows it further as the spacing shrinks, and a thickness fixed in
+// metres leaves it out (runout.front_thickness; the SPH column collapse's front then converges as its
+// surface does, bench/README).
 struct DepositFront {
   double x = 0.0;
   std::size_t detached = 0;
