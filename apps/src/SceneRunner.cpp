@@ -59,6 +59,7 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver, double front_thickness
   struct Extent {
     double length, height;
     std::size_t detached;
+    double front_thickness;
   };
   auto extent = [&](const std::vector<Vec3>& x) {
     std::vector<coupling::FrontBody> bodies(p.soilCount());
@@ -70,7 +71,7 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver, double front_thickness
     // Masses are per metre in plane strain, per slice in 3D.
     const double slice = solver.domain().dimension == 3 ? solver.domain().width : 1.0;
     const coupling::DepositFront f = coupling::depositFront(std::move(bodies), dx, slice, front_thickness);
-    return Extent{f.x - x0, top - base, f.detached};
+    return Extent{f.x - x0, top - base, f.detached, f.thickness};
   };
   const Extent start = extent(p.initial_position), now = extent(p.position);
   const double L0 = start.length, H0 = start.height, L = now.length, H = now.height;
@@ -81,7 +82,7 @@ nlohmann::json dynamicRunoutJson(const SphSolver& solver, double front_thickness
            {{"initial_length_m", L0},
             {"final_length_m", L},
             {"normalised", L0 > 0 ? (L - L0) / L0 : 0.0},
-            {"front_thickness_m", coupling::frontThickness(dx, front_thickness)}}},
+            {"front_thickness_m", now.front_thickness}}},
           {"deposit",
            {{"final_height_m", H}, {"initial_height_m", H0}, {"aspect_ratio", a}, {"detached_particles", detached}}},
           {"references",

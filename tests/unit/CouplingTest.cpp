@@ -201,6 +201,7 @@ TEST(DepositFront, AThinnestDepositInMetresLeavesOutASheetThinnerThanIt) {
   EXPECT_NEAR(coupling::depositFront(b, dx, 1.0, 0.1 * dx).x, 0.3, dx);
   const coupling::DepositFront f = coupling::depositFront(b, dx, 1.0, 2.0 * dx);
   EXPECT_NEAR(f.x, 0.2, dx);
+  EXPECT_NEAR(f.thickness, 2.0 * dx, 1e-15);  // what summary.json reports as front_thickness_m
   EXPECT_NEAR(static_cast<double>(f.detached), static_cast<double>(sheet), 2.0);
   EXPECT_NEAR(coupling::frontThickness(dx, 0.0), 0.25 * dx, 1e-15);
   EXPECT_NEAR(coupling::frontThickness(dx, 2.0 * dx), 2.0 * dx, 1e-15);

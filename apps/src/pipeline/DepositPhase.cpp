@@ -15,7 +15,8 @@ void recordDeposit(RunContext& c, const coupling::DepositMeasures& m, const nloh
   c.summary["runout"] = {{"distance_m", m.runout_distance},
                          {"front_x_m", m.front_x},
                          {"lower_exit_x_m", t.ground.lower_exit_x},
-                         {"travel_angle_deg", m.travel_angle_deg}};
+                         {"travel_angle_deg", m.travel_angle_deg},
+                         {"front_thickness_m", m.front_thickness}};
   c.summary["runout"].update(runout_extra);
   c.summary["deposit"] = {{"fraction_on_slip_plane", m.fraction_on_slip_plane},
                           {"volume_m3", m.volume},
@@ -38,9 +39,9 @@ PhaseRecord DepositPhase::run(RunContext& c) {
   const TransitionArtifact& t = *c.transition;
   const RunoutArtifact& a = *c.runout;
   const double d_mean = grainShapes(c.scene).meanEquivalentDiameter();
-  const double front_thickness = c.scene.number("runout.front_thickness");
-  const coupling::DepositMeasures m = coupling::measureDeposit(a.grains, t.ground, t.slip.points.front(),
-                                                               t.slice_thickness, 2.0 * d_mean, front_thickness);
+  const coupling::DepositMeasures m =
+      coupling::measureDeposit(a.grains, t.ground, t.slip.points.front(), t.slice_thickness, 2.0 * d_mean,
+                               c.scene.number("runout.front_thickness"));
   PhaseRecord r{"deposit", t.failure_time + a.duration, t.failure_time + a.duration, 0.0, a.grains.size(),
                 "completed"};
   recordDeposit(c, m,
@@ -49,7 +50,6 @@ PhaseRecord DepositPhase::run(RunContext& c) {
                  {"mean_speed_4s_after_failure_m_s", a.mean_speed_at_4s},
                  {"time_to_rest_s", a.at_rest ? nlohmann::json(a.duration) : nlohmann::json(nullptr)},
                  {"at_rest", a.at_rest},
-                 {"front_thickness_m", coupling::frontThickness(d_mean, front_thickness)},
                  {"detached_grains", m.detached}});
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

@@ -22,17 +22,16 @@ PhaseRecord SphDepositPhase::run(RunContext& c) {
     bodies.push_back({x.x(), x.x() - 0.5 * dx, x.x() + 0.5 * dx, x.y() + 0.5 * dx, p.mass[i], p.mass[i] / rho0});
   }
   // Bins of two spacings: the profile's top is the highest particle's, as a grain's is for the DEM.
-  const double front_thickness = c.scene.number("runout.front_thickness");
-  const coupling::DepositMeasures m = coupling::measureDeposit(bodies, t.ground, t.slip.points.front(),
-                                                               t.slice_thickness, 2.0 * dx, front_thickness);
+  const coupling::DepositMeasures m =
+      coupling::measureDeposit(bodies, t.ground, t.slip.points.front(), t.slice_thickness, 2.0 * dx,
+                               c.scene.number("runout.front_thickness"));
   const double duration = c.sph->runout_end_time - t.failure_time;
   recordDeposit(c, m,
                 {{"front_speed_max_m_s", c.sph->runout_front_speed_max},
                  {"front_speed_initial_m_s", c.sph->runout_front_speed_initial},
                  {"time_to_rest_s", c.sph->runout_at_rest ? nlohmann::json(duration) : nlohmann::json(nullptr)},
                  {"at_rest", c.sph->runout_at_rest},
-                 {"detached_particles", m.detached},
-                 {"front_thickness_m", coupling::frontThickness(dx, front_thickness)}});
+                 {"detached_particles", m.detached}});
   PhaseRecord r{"deposit", c.sph->runout_end_time, c.sph->runout_end_time, 0.0, bodies.size(), "completed"};
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

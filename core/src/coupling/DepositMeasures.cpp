@@ -50,13 +50,14 @@ DepositFront depositFront(std::vector<FrontBody> bodies, double size, double sli
   const auto centre = [](const FrontBody& b) { return 0.5 * (b.back + b.front); };
   std::sort(bodies.begin(), bodies.end(), [&](const auto& a, const auto& b) { return centre(a) < centre(b); });
   DepositFront f;
+  f.thickness = frontThickness(size, min_thickness);
   if (bodies.empty()) return f;
   // From the median body forward: bodies left behind upslope do not cut the mass short.
   const std::size_t n = bodies.size(), median = n / 2;
   // Bins two sizes wide, so that a lattice (an SPH column at the start) never leaves one empty.
   const double bin_width = 2.0 * size;
   const double x0 = centre(bodies[median]);
-  const double least = frontThickness(size, min_thickness) * bin_width * slice;  // volume a bin at least
+  const double least = f.thickness * bin_width * slice;  // volume a bin at least
   std::size_t k = median, kept = median;
   double front = bodies[median].front;
   for (long bin = 0; k < n; ++bin) {
@@ -91,6 +92,7 @@ DepositMeasures measureDeposit(const std::vector<DepositBody>& bodies, const Run
   const DepositFront f = depositFront(std::move(front_bodies), 0.5 * bin, slice, min_thickness);
   m.front_x = f.x;
   m.detached = f.detached;
+  m.front_thickness = f.thickness;
   m.runout_distance = f.x - ground.lower_exit_x;
   const double tip_y = ground.heightAt(f.x);
   m.travel_angle_deg = std::atan2(crown.y - tip_y, f.x - crown.x) * 180.0 / M_PI;

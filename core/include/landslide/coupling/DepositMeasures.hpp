@@ -26,6 +26,7 @@ namespace landslide::coupling {
 struct DepositFront {
   double x = 0.0;
   std::size_t detached = 0;
+  double thickness = 0.0;  // the least solid thickness a bin needed to count (m): frontThickness
 };
 struct FrontBody {
   double back = 0.0, front = 0.0;  // x extent
@@ -49,6 +50,7 @@ struct DepositMeasures {
   double volume = 0.0;            // bulk volume under the deposit's top surface (m^3, in the slice)
   double max_thickness = 0.0;
   std::size_t detached = 0;
+  double front_thickness = 0.0;   // the front's least solid thickness (m), DepositFront::thickness
   DepositProfile profile;
 };
 
