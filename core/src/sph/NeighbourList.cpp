@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -25,6 +26,11 @@ bool NeighbourList::update(const std::vector<Vec3>& positions) {
   if (!needsRebuild(positions)) return false;
   build(positions);
   return true;
+}
+
+std::size_t NeighbourList::firstAbove(std::size_t a) const {
+  const auto row = indices_.begin() + offsets_[a], end = indices_.begin() + offsets_[a + 1];
+  return static_cast<std::size_t>(std::upper_bound(row, end, static_cast<int>(a)) - indices_.begin());
 }
 
 void NeighbourList::build(const std::vector<Vec3>& positions) {
@@ -127,6 +133,22 @@ void NeighbourList::build(const std::vector<Vec3>& positions) {
     // Sorted neighbours make every sum independent of the cell layout (determinism).
     std::sort(indices_.begin() + offsets_[a], indices_.begin() + offsets_[a + 1]);
   });
+  if (indices_.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("NeighbourList: more than 2^32 pair slots");
+  mirror_.resize(indices_.size());
+  std::atomic<bool> asymmetric{false};
+  parallelFor(0, n, [&](std::size_t a) {
+    for (std::size_t s = offsets_[a]; s < offsets_[a + 1]; ++s) {
+      const std::size_t b = static_cast<std::size_t>(indices_[s]);
+      const auto row_b = indices_.begin() + offsets_[b];
+      const auto end_b = indices_.begin() + offsets_[b + 1];
+      const auto at = std::lower_bound(row_b, end_b, static_cast<int>(a));
+      // The search radius test is symmetric (the minimum image is antisymmetric, bit for bit).
+      if (at == end_b || *at != static_cast<int>(a)) asymmetric = true;
+      else mirror_[s] = static_cast<std::uint32_t>(at - indices_.begin());
+    }
+  });
+  if (asymmetric) throw std::logic_error("NeighbourList: a pair found from one side only");
   built_positions_ = positions;
   ++rebuilds_;
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>  // fixed-size inverse and determinant
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "landslide/ParallelFor.hpp"
@@ -126,69 +127,120 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
 
   using VecX = Eigen::Matrix<double, XD, 1>;
   const std::size_t soil = p.soilCount();
-  pair_index_.resize(neighbours.pairSlots());
+  auto separation = [&](const double* qa, const double* qb) {
+    if constexpr (D == 2) return VecD(Eigen::Map<const VecX>(qa) - Eigen::Map<const VecX>(qb));
+    else return VecD(domain_.separation(Vec3(Eigen::Map<const VecX>(qa)), Vec3(Eigen::Map<const VecX>(qb))));
+  };
+  // Each pair once (Newton's third law, as LAMMPS's half lists): the first pass evaluates the pair
+  // terms of a and each neighbour b > a (the tail of a's sorted row) and writes, in the pair's slot in
+  // either row, the kernel's derivative over r (zero outside the support) and the pair force that row's
+  // particle receives; the second pass sums each soil row in its own order. The sums are those of the
+  // loop over whole rows bit for bit (the pair terms are symmetric and the forces' antisymmetric under
+  // negation, which rounds exactly), and so do not depend on the thread count.
+  // The pair forces live in pair_gradient_: the second pass reads a slot's force before it writes the
+  // packed gradients, at the same slot or an earlier one of the same row (half the pair storage).
+  pair_weight_.resize(neighbours.pairSlots());
   pair_gradient_.resize(neighbours.pairSlots() * D);
-  pair_end_.resize(soil);
-  correction_.resize(soil * D * D);
+  double* const pair_force = pair_gradient_.data();
   parallelFor(0, soil, [&](std::size_t a) {
     const double* qa = &pack_[a * kStride];
-    const Eigen::Map<const VecX> xa(qa);
     const Eigen::Map<const VecD> va(qa + kV);
-    const double rho_a = qa[kRho];
+    const double rho_a = qa[kRho], m_a = qa[kM];
     const Eigen::Map<const MatD> sa(qa + kS);
     const bool has_r_a = use_art_stress && has_r_[a];
-    VecD acc = VecD::Zero();
-    VecD push = VecD::Zero(), wall_normal = VecD::Zero();
-    MatD Bd = MatD::Zero();
-    // The pairs inside the support are packed at the front of a's row (neighbour and kernel gradient)
-    // for computeStrainRates, which then visits only those.
-    std::size_t slot = neighbours.rowStart(a);
-    for (int b : neighbours.of(a)) {
-      const double* qb = &pack_[static_cast<std::size_t>(b) * kStride];
-      VecD r;
-      if constexpr (D == 2) r = xa - Eigen::Map<const VecX>(qb);
-      else r = domain_.separation(Vec3(xa), Vec3(Eigen::Map<const VecX>(qb)));
+    // The constants and outputs as the body's own locals and restrict pointers: captured by reference,
+    // and with the stores through pair_weight_ and pair_force free to alias them, the kernel's constants
+    // were loaded again once a pair.
+    const std::conditional_t<std::is_abstract_v<K>, const K&, const K> kern = kernel;  // a concrete one by value
+    const double alpha_c = settings_.viscosity_alpha * sound_speed_, beta = settings_.viscosity_beta;
+    const double hh = h, eta2 = 0.01 * h * h, s2 = support2, tiny = 1e-12 * kernel.smoothingLength();
+    double* __restrict const weight = pair_weight_.data();
+    double* __restrict const force = pair_force;
+    const int* const row = neighbours.of(a).data() - neighbours.rowStart(a);  // indexed by slot
+    const std::size_t end = neighbours.rowStart(a + 1);
+    for (std::size_t slot = neighbours.firstAbove(a); slot < end; ++slot) {
+      const std::size_t b = static_cast<std::size_t>(row[slot]);
+      const bool b_soil = b < soil;
+      const std::size_t mirror = b_soil ? neighbours.mirror(slot) : 0;
+      const double* qb = &pack_[b * kStride];
+      const VecD r = separation(qa, qb);
       const double d2 = r.squaredNorm();
-      if (d2 >= support2) continue;
+      if (d2 >= s2) {
+        weight[slot] = 0.0;
+        if (b_soil) weight[mirror] = 0.0;
+        continue;
+      }
       const double d = std::sqrt(d2);
-      const VecD g = SmoothingKernel::gradientOf(kernel, r, d);
-      pair_index_[slot] = b;
-      Eigen::Map<VecD> cached(&pair_gradient_[slot * D]);
-      cached = g;
-      ++slot;
-      // sum V_b (x_b - x_a) (x) grad W, = I when consistent: positions and volumes are those the strain
-      // rates see (the kick between moves velocities only).
-      if (correct) Bd.noalias() -= qb[kVol] * r * g.transpose();
+      // grad W = w r; zero for coincident particles as SmoothingKernel::gradientOf gives it.
+      const double w = d > tiny ? kern.derivativeOverR(d) : 0.0;
+      const VecD g = w * r;
       const double rho_b = qb[kRho];
       MatD T = sa + Eigen::Map<const MatD>(qb + kS);  // eq. 2
       const double vr = (va - Eigen::Map<const VecD>(qb + kV)).dot(r);
       if (vr < 0.0) {  // Monaghan (1992) viscosity, approaching pairs only
-        const double mu = h * vr / (d2 + 0.01 * h * h);
-        const double Pi = (-settings_.viscosity_alpha * sound_speed_ * mu + settings_.viscosity_beta * mu * mu) /
-                          (0.5 * (rho_a + rho_b));
+        const double mu = hh * vr / (d2 + eta2);
+        const double Pi = (-alpha_c * mu + beta * mu * mu) / (0.5 * (rho_a + rho_b));
         // As a whole-matrix update (the off-diagonal terms minus an exact zero), not two scalar stores
         // into T that its packet loads then wait on: the same values, a third of the pair loop's time.
         T -= Pi * MatD::Identity();
       }
       if (use_art_stress && (has_r_a || has_r_[b])) {  // most soil is in compression: skip the pow
-        const double f = kernel.value(d) / w_spacing_;
+        const double f = kern.value(d) / w_spacing_;
         T += std::pow(f, n_exp) *
              (p.artificial_stress[a].template topLeftCorner<D, D>() + p.artificial_stress[b].template topLeftCorner<D, D>());
       }
+      weight[slot] = w;
+      Eigen::Map<VecD> force_a(force + slot * D);
+      force_a = qb[kM] * T * g;
+      if (b_soil) {
+        const VecD g_b = -g;  // grad_b W_ba
+        weight[mirror] = w;
+        Eigen::Map<VecD> force_b(force + mirror * D);
+        force_b = m_a * T * g_b;
+      }
+    }
+  });
+
+  pair_index_.resize(neighbours.pairSlots());
+  pair_end_.resize(soil);
+  correction_.resize(soil * D * D);
+  parallelFor(0, soil, [&](std::size_t a) {
+    const double* qa = &pack_[a * kStride];
+    VecD acc = VecD::Zero();
+    VecD push = VecD::Zero(), wall_normal = VecD::Zero();
+    MatD Bd = MatD::Zero();
+    // The pairs inside the support are packed at the front of a's row (neighbour and kernel gradient)
+    // for computeStrainRates, which then visits only those.
+    std::size_t slot = neighbours.rowStart(a), packed = slot;
+    for (int b : neighbours.of(a)) {
+      const std::size_t s = slot++;
+      const double w = pair_weight_[s];
+      if (w == 0.0) continue;  // outside the support
+      const double* qb = &pack_[static_cast<std::size_t>(b) * kStride];
+      const VecD force = Eigen::Map<const VecD>(pair_force + s * D);  // m_b T grad W, read before the packing
+      const VecD r = separation(qa, qb);
+      const VecD g = w * r;
+      pair_index_[packed] = b;
+      Eigen::Map<VecD> cached(&pair_gradient_[packed * D]);
+      cached = g;
+      ++packed;
+      // sum V_b (x_b - x_a) (x) grad W, = I when consistent: positions and volumes are those the strain
+      // rates see (the kick between moves velocities only).
+      if (correct) Bd.noalias() -= qb[kVol] * r * g.transpose();
       if constexpr (FrictionWalls) {
         // Soil comes first in the particle set: only b past it can be a wall.
         if (static_cast<std::size_t>(b) >= soil && p.kind[b] == ParticleKind::FrictionWall) {
           const VecD nw = p.wall_normal[b].template head<D>();
-          const VecD normal = (qb[kM] * T * g).dot(nw) * nw;
+          const VecD normal = force.dot(nw) * nw;
           acc += normal;
           push += normal;
           wall_normal += nw;
           continue;
         }
       }
-      acc.noalias() += qb[kM] * T * g;
+      acc += force;
     }
-    pair_end_[a] = slot;
+    pair_end_[a] = packed;
     Eigen::Map<MatD> correction(&correction_[a * D * D]);
     correction = Bd;
     p.acceleration[a].setZero();

@@ -3,6 +3,7 @@
 // Rebuilt only once some particle has moved more than half the skin since the last build,
 // so quasi-static stages do not pay for a rebuild every step.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -27,6 +28,12 @@ class NeighbourList {
   // [rowStart(a), rowStart(a + 1)), in the order of of(a).
   std::size_t rowStart(std::size_t a) const { return offsets_[a]; }
   std::size_t pairSlots() const { return indices_.size(); }
+  // The slot of the same pair seen from the other side: where `slot` in a's row holds b, mirror(slot)
+  // is the slot in b's row that holds a (the list is symmetric). A pair loop that evaluates each pair
+  // once writes its result for b there.
+  std::size_t mirror(std::size_t slot) const { return mirror_[slot]; }
+  // The first slot of a's row whose candidate has a larger index than a (rows are sorted).
+  std::size_t firstAbove(std::size_t a) const;
   std::size_t rebuildCount() const { return rebuilds_; }
   double cutoff() const { return cutoff_; }
 
@@ -38,6 +45,7 @@ class NeighbourList {
   double skin_;
   std::vector<std::size_t> offsets_;
   std::vector<int> indices_;
+  std::vector<std::uint32_t> mirror_;
   std::vector<Vec3> built_positions_;
   std::size_t rebuilds_ = 0;
 };

@@ -53,6 +53,10 @@ class SphEquations {
   mutable std::vector<char> has_r_;
   mutable std::vector<double> correction_;
   mutable std::vector<std::size_t> pair_end_;
+  // Per pair slot, from the pass that evaluates each pair once: the kernel's derivative over r (zero
+  // outside the support); the force m_b T grad W the row's particle receives is kept in pair_gradient_
+  // until the second pass packs the gradients there.
+  mutable std::vector<double> pair_weight_;
   mutable std::vector<int> pair_index_;
   mutable std::vector<double> pair_gradient_;
 };
