@@ -98,11 +98,10 @@ void SphSolver::step() {
   kick(dt);
   walls_->extrapolateVelocity(particles_, *neighbours_);
   equations_->computeStrainRates(particles_, *neighbours_);
-  drift(dt);
-  updateStress(dt);
+  const std::size_t failed = driftAndUpdateStress(dt);
   time_ += dt;
   ++steps_;
-  guard_->check(particles_, steps_, time_, dt);
+  guard_->report(particles_, failed, steps_, time_, dt);
 }
 
 void SphSolver::applyBodyForces() {
@@ -118,7 +117,10 @@ void SphSolver::kick(double dt) {
               [&](std::size_t a) { particles_.velocity[a] += dt * particles_.acceleration[a]; });
 }
 
-void SphSolver::drift(double dt) {
+// Drift, stress update and the guard's check of each soil particle in one sweep: each needs only the
+// particle's own fields, and three sweeps over the soil loaded them from memory three times (the stress
+// update's first loads were 43% of its samples in a profile of the column collapse).
+std::size_t SphSolver::driftAndUpdateStress(double dt) {
   // Large deformation (a released column, a run-out): a particle whose neighbours spread away (a thin
   // front, a free surface opening) loses density by the continuity equation although the soil around it
   // did not dilate: the kernel sum lacks neighbours, not the soil volume. Cohesionless soil separates
@@ -126,22 +128,18 @@ void SphSolver::drift(double dt) {
   // density treatment does); the slope stages, at small strain, keep the plain continuity equation.
   const bool floor = stage_ == Stage::Dynamic || stage_ == Stage::Runout;
   const double rho0 = settings_.material.density;
-  parallelFor(0, particles_.soilCount(), [&](std::size_t a) {
-    particles_.position[a] += dt * particles_.velocity[a];
-    walls_->keepInside(particles_.position[a], particles_.velocity[a]);
-    domain_.wrap(particles_.position[a]);
-    particles_.density[a] += dt * particles_.density_rate[a];
-    if (floor && particles_.density[a] < rho0) particles_.density[a] = rho0;
-  });
-}
-
-void SphSolver::updateStress(double dt) {
-  parallelFor(0, particles_.soilCount(), [&](std::size_t a) {
-    const PlasticIncrement inc =
-        model_->update(particles_.stress[a], particles_.velocity_gradient[a], dt, particles_.plastic_strain[a]);
-    particles_.plastic_strain[a] += inc.shear;
-    particles_.von_mises_plastic_strain[a] += inc.von_mises;
-    particles_.plastic_strain_rate[a] = inc.shear / dt;
+  ParticleSet& p = particles_;
+  return parallelForFirstTrue(0, p.soilCount(), [&](std::size_t a) {
+    p.position[a] += dt * p.velocity[a];  // drift
+    walls_->keepInside(p.position[a], p.velocity[a]);
+    domain_.wrap(p.position[a]);
+    p.density[a] += dt * p.density_rate[a];
+    if (floor && p.density[a] < rho0) p.density[a] = rho0;
+    const PlasticIncrement inc = model_->update(p.stress[a], p.velocity_gradient[a], dt, p.plastic_strain[a]);
+    p.plastic_strain[a] += inc.shear;
+    p.von_mises_plastic_strain[a] += inc.von_mises;
+    p.plastic_strain_rate[a] = inc.shear / dt;
+    return !guard_->particleOk(p, a);
   });
 }
 

@@ -156,8 +156,9 @@ class SphSolver {
   double stageCohesion(Stage s) const;
   void applyBodyForces();
   void kick(double dt);
-  void drift(double dt);
-  void updateStress(double dt);
+  // Drift, stress update and the guard's rules per particle; returns the first particle that fails them
+  // (soilCount() when none does).
+  std::size_t driftAndUpdateStress(double dt);
   void keepGoodState();
   bool stageFinished(const HistoryRecord& r);
   void completeStage(SolverObserver& observer);

@@ -3,6 +3,7 @@
 // when, before corrupted state is integrated further or written: NaN/Inf in any field, particles that
 // left the domain, density collapse or blow-up, speeds near the P-wave speed (the weakly compressible
 // scheme has broken down), and a collapsing time step.
+#include <cmath>
 #include <cstddef>
 
 #include "landslide/Domain.hpp"
@@ -24,9 +25,26 @@ class StateGuard {
   explicit StateGuard(const GuardLimits& limits) : limits_(limits) {}
   // Throws NumericalFailure naming the first offending particle (id, position), the step and the time.
   void check(const ParticleSet& p, std::size_t step, double time, double dt) const;
+  // The same rules split for a sweep that checks each particle as it updates it: whether particle a
+  // passes, and the failure (the particle's, found by the sweep, or else the time step's) to throw.
+  bool particleOk(const ParticleSet& p, std::size_t a) const {
+    const Vec3& x = p.position[a];
+    const double rho = p.density[a];
+    return finite(p, a) && !(x.x() < limits_.lower.x() || x.x() > limits_.upper.x() || x.y() < limits_.lower.y() ||
+                             x.y() > limits_.upper.y()) &&
+           !(rho < limits_.min_density_ratio * limits_.reference_density ||
+             rho > limits_.max_density_ratio * limits_.reference_density) &&
+           !(p.velocity[a].squaredNorm() > limits_.max_speed * limits_.max_speed);
+  }
+  // Throws for particle `failed` when it is a particle (< soil count), then for a collapsed dt.
+  void report(const ParticleSet& p, std::size_t failed, std::size_t step, double time, double dt) const;
   const GuardLimits& limits() const { return limits_; }
 
  private:
+  static bool finite(const ParticleSet& p, std::size_t a) {
+    return p.position[a].allFinite() && p.velocity[a].allFinite() && p.stress[a].allFinite() &&
+           std::isfinite(p.density[a]) && std::isfinite(p.plastic_strain[a]);
+  }
   GuardLimits limits_;
 };
 
