@@ -10,10 +10,14 @@ struct Split {
   double P;    // pressure, positive in compression (eq. 5)
   double tau;  // sqrt(S:S / 2)
 };
+// The stress is symmetric: S:S counts each off-diagonal component twice.
 Split split(const Mat3& stress) {
-  const double P = -stress.trace() / 3.0;
-  const Mat3 S = stress + P * Mat3::Identity();
-  return {S, P, std::sqrt(0.5 * (S.array() * S.array()).sum())};
+  const double P = -(stress(0, 0) + stress(1, 1) + stress(2, 2)) * (1.0 / 3.0);
+  Mat3 S = stress;
+  S.diagonal().array() += P;
+  const double off = S(0, 1) * S(0, 1) + S(0, 2) * S(0, 2) + S(1, 2) * S(1, 2);
+  const double diag = S(0, 0) * S(0, 0) + S(1, 1) * S(1, 1) + S(2, 2) * S(2, 2);
+  return {S, P, std::sqrt(0.5 * diag + off)};
 }
 }  // namespace
 
