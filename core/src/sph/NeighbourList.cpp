@@ -135,9 +135,11 @@ void NeighbourList::build(const std::vector<Vec3>& positions) {
   });
   if (indices_.size() > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error("NeighbourList: more than 2^32 pair slots");
-  mirror_.resize(indices_.size());
+  // Mirrors for plane strain only, where the momentum loop evaluates each pair once; in 3D it takes
+  // whole rows (SphEquations::forcesOf), and the 4 bytes a slot are not spent.
+  mirror_.resize(dims == 2 ? indices_.size() : 0);
   std::atomic<bool> asymmetric{false};
-  parallelFor(0, n, [&](std::size_t a) {
+  if (dims == 2) parallelFor(0, n, [&](std::size_t a) {
     for (std::size_t s = offsets_[a]; s < offsets_[a + 1]; ++s) {
       const std::size_t b = static_cast<std::size_t>(indices_[s]);
       const auto row_b = indices_.begin() + offsets_[b];

@@ -139,6 +139,11 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   // negation, which rounds exactly), and so do not depend on the thread count.
   // The pair forces live in pair_gradient_: the second pass reads a slot's force before it writes the
   // packed gradients, at the same slot or an earlier one of the same row (half the pair storage).
+  // In 3D the first pass takes whole rows and writes only its own row's slots: the second row's slot of
+  // a pair lies far from the first's there (a hundred candidates a row), and the scattered writes made the
+  // 3D slice slower (bench_sph_throughput --dimension 3 --spacing 0.5 --width 3: 0.28 -> 0.24-0.27 M
+  // particle-steps/s), where plane strain gained 1.63 -> 2.1 M.
+  constexpr bool kHalf = D == 2;
   pair_weight_.resize(neighbours.pairSlots());
   pair_gradient_.resize(neighbours.pairSlots() * D);
   double* const pair_force = pair_gradient_.data();
@@ -158,9 +163,9 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     double* __restrict const force = pair_force;
     const int* const row = neighbours.of(a).data() - neighbours.rowStart(a);  // indexed by slot
     const std::size_t end = neighbours.rowStart(a + 1);
-    for (std::size_t slot = neighbours.firstAbove(a); slot < end; ++slot) {
+    for (std::size_t slot = kHalf ? neighbours.firstAbove(a) : neighbours.rowStart(a); slot < end; ++slot) {
       const std::size_t b = static_cast<std::size_t>(row[slot]);
-      const bool b_soil = b < soil;
+      const bool b_soil = kHalf && b < soil;
       const std::size_t mirror = b_soil ? neighbours.mirror(slot) : 0;
       const double* qb = &pack_[b * kStride];
       const VecD r = separation(qa, qb);

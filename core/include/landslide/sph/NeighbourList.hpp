@@ -30,7 +30,7 @@ class NeighbourList {
   std::size_t pairSlots() const { return indices_.size(); }
   // The slot of the same pair seen from the other side: where `slot` in a's row holds b, mirror(slot)
   // is the slot in b's row that holds a (the list is symmetric). A pair loop that evaluates each pair
-  // once writes its result for b there.
+  // once writes its result for b there. Plane-strain lists only (empty in 3D).
   std::size_t mirror(std::size_t slot) const { return mirror_[slot]; }
   // The first slot of a's row whose candidate has a larger index than a (rows are sorted).
   std::size_t firstAbove(std::size_t a) const;
