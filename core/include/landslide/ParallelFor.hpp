@@ -33,28 +33,16 @@ void parallelBlocks(std::size_t begin, std::size_t end, std::size_t block, Body&
   }
 }
 
-// Runs body(i) on every index of [begin, end) and returns the first index where it returned true, or
-// end (a min-reduction: the index a serial loop would report). Unlike firstWhere it stops no body early:
-// for per-particle updates that check their own result (the SPH sweep's drift, stress and guard).
-template <class Body>
-std::size_t parallelForFirstTrue(std::size_t begin, std::size_t end, Body&& body) {
-  const long long b = static_cast<long long>(begin), e = static_cast<long long>(end);
-  long long first = e;
-#pragma omp parallel for schedule(static) reduction(min : first)
-  for (long long i = b; i < e; ++i)
-    if (body(static_cast<std::size_t>(i)) && i < first) first = i;
-  return static_cast<std::size_t>(first);
-}
-
 // The first index in [begin, end) where `fails` holds, or end: found in parallel (a min-reduction), the
-// index a serial scan would give. For the per-step guards, which scan every particle.
+// index a serial scan would give. Every index is tested, so `fails` may also update its index before
+// testing it (the SPH sweep's drift, stress update and guard); the per-step guards scan every particle.
 template <class Pred>
 std::size_t firstWhere(std::size_t begin, std::size_t end, Pred&& fails) {
   const long long b = static_cast<long long>(begin), e = static_cast<long long>(end);
   long long first = e;
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (long long i = b; i < e; ++i)
-    if (i < first && fails(static_cast<std::size_t>(i))) first = i;
+    if (fails(static_cast<std::size_t>(i)) && i < first) first = i;
   return static_cast<std::size_t>(first);
 }
 
