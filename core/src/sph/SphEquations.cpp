@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>  // fixed-size inverse and determinant
 #include <cmath>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -158,13 +159,13 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     // were loaded again once a pair.
     const std::conditional_t<std::is_abstract_v<K>, const K&, const K> kern = kernel;  // a concrete one by value
     const double alpha_c = settings_.viscosity_alpha * sound_speed_, beta = settings_.viscosity_beta;
-    const double hh = h, eta2 = 0.01 * h * h, s2 = support2, tiny = 1e-12 * kernel.smoothingLength();
+    const double hh = h, eta2 = 0.01 * h * h, s2 = support2;
     double* __restrict const weight = pair_weight_.data();
     double* __restrict const force = pair_force;
-    const int* const row = neighbours.of(a).data() - neighbours.rowStart(a);  // indexed by slot
-    const std::size_t end = neighbours.rowStart(a + 1);
-    for (std::size_t slot = kHalf ? neighbours.firstAbove(a) : neighbours.rowStart(a); slot < end; ++slot) {
-      const std::size_t b = static_cast<std::size_t>(row[slot]);
+    const std::span<const int> row = neighbours.of(a);
+    const std::size_t start = neighbours.rowStart(a), end = start + row.size();
+    for (std::size_t slot = kHalf ? neighbours.firstAbove(a) : start; slot < end; ++slot) {
+      const std::size_t b = static_cast<std::size_t>(row[slot - start]);
       const bool b_soil = kHalf && b < soil;
       const std::size_t mirror = b_soil ? neighbours.mirror(slot) : 0;
       const double* qb = &pack_[b * kStride];
@@ -176,8 +177,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
         continue;
       }
       const double d = std::sqrt(d2);
-      // grad W = w r; zero for coincident particles as SmoothingKernel::gradientOf gives it.
-      const double w = d > tiny ? kern.derivativeOverR(d) : 0.0;
+      const double w = SmoothingKernel::gradientWeightOf(kern, d);  // grad W = w r
       const VecD g = w * r;
       const double rho_b = qb[kRho];
       MatD T = sa + Eigen::Map<const MatD>(qb + kS);  // eq. 2

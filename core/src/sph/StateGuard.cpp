@@ -3,16 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "landslide/ParallelFor.hpp"
 #include "landslide/sph/SphSolver.hpp"
 
 namespace landslide {
-
-void StateGuard::check(const ParticleSet& p, std::size_t step, double time, double dt) const {
-  // The first particle that fails any rule, found in parallel (this runs every step: serially it was
-  // the master thread's work while the other waited), then reported as the serial scan reported it.
-  report(p, firstWhere(0, p.soilCount(), [&](std::size_t i) { return !particleOk(p, i); }), step, time, dt);
-}
 
 void StateGuard::report(const ParticleSet& p, std::size_t a, std::size_t step, double time, double dt) const {
   auto fail = [&](const std::string& what) {
@@ -22,16 +15,11 @@ void StateGuard::report(const ParticleSet& p, std::size_t a, std::size_t step, d
     throw NumericalFailure(msg.str());
   };
   if (a < p.soilCount()) {
-    const Vec3& x = p.position[a];
     if (!finite(p, a)) fail("NaN or Inf in the particle state");
-    if (x.x() < limits_.lower.x() || x.x() > limits_.upper.x() || x.y() < limits_.lower.y() ||
-        x.y() > limits_.upper.y())
-      fail("particle left the domain");
-    const double rho = p.density[a];
-    if (rho < limits_.min_density_ratio * limits_.reference_density ||
-        rho > limits_.max_density_ratio * limits_.reference_density) {
+    if (!insideBox(p.position[a])) fail("particle left the domain");
+    if (!densityOk(p.density[a])) {
       std::ostringstream what;
-      what << "density " << rho << " kg/m^3 outside " << limits_.min_density_ratio << "-"
+      what << "density " << p.density[a] << " kg/m^3 outside " << limits_.min_density_ratio << "-"
            << limits_.max_density_ratio << " times the initial density";
       fail(what.str());
     }

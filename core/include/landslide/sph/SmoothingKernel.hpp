@@ -32,7 +32,13 @@ class SmoothingKernel {
   // V is the separation's vector type (the plane-strain loops pass the x-y block alone).
   template <class K, class V>
   static V gradientOf(const K& kernel, const V& r_ab, double r) {
-    return r > 1e-12 * kernel.smoothingLength() ? V(kernel.derivativeOverR(r) * r_ab) : V(V::Zero());
+    return V(gradientWeightOf(kernel, r) * r_ab);
+  }
+  // The gradient's factor w in grad W = w r_ab: (dW/dr) / r, and zero for coincident particles (r below
+  // 1e-12 h), whose separation has no direction. For pair loops that keep w and rebuild grad W from r_ab.
+  template <class K>
+  static double gradientWeightOf(const K& kernel, double r) {
+    return r > 1e-12 * kernel.smoothingLength() ? kernel.derivativeOverR(r) : 0.0;
   }
 
  protected:

@@ -23,20 +23,13 @@ struct GuardLimits {
 class StateGuard {
  public:
   explicit StateGuard(const GuardLimits& limits) : limits_(limits) {}
-  // Throws NumericalFailure naming the first offending particle (id, position), the step and the time.
-  void check(const ParticleSet& p, std::size_t step, double time, double dt) const;
-  // The same rules split for a sweep that checks each particle as it updates it: whether particle a
-  // passes, and the failure (the particle's, found by the sweep, or else the time step's) to throw.
+  // The rules in two parts, for the solver's sweep that checks each particle as it updates it: whether
+  // particle a passes them, and then the failure to throw: NumericalFailure naming particle `failed`
+  // (id, position), the step and the time, when it is a soil particle (the first the sweep found
+  // failing; soilCount() for none), else when dt collapsed.
   bool particleOk(const ParticleSet& p, std::size_t a) const {
-    const Vec3& x = p.position[a];
-    const double rho = p.density[a];
-    return finite(p, a) && !(x.x() < limits_.lower.x() || x.x() > limits_.upper.x() || x.y() < limits_.lower.y() ||
-                             x.y() > limits_.upper.y()) &&
-           !(rho < limits_.min_density_ratio * limits_.reference_density ||
-             rho > limits_.max_density_ratio * limits_.reference_density) &&
-           !(p.velocity[a].squaredNorm() > limits_.max_speed * limits_.max_speed);
+    return finite(p, a) && insideBox(p.position[a]) && densityOk(p.density[a]) && speedOk(p.velocity[a]);
   }
-  // Throws for particle `failed` when it is a particle (< soil count), then for a collapsed dt.
   void report(const ParticleSet& p, std::size_t failed, std::size_t step, double time, double dt) const;
   const GuardLimits& limits() const { return limits_; }
 
@@ -45,6 +38,15 @@ class StateGuard {
     return p.position[a].allFinite() && p.velocity[a].allFinite() && p.stress[a].allFinite() &&
            std::isfinite(p.density[a]) && std::isfinite(p.plastic_strain[a]);
   }
+  bool insideBox(const Vec3& x) const {
+    return !(x.x() < limits_.lower.x() || x.x() > limits_.upper.x() || x.y() < limits_.lower.y() ||
+             x.y() > limits_.upper.y());
+  }
+  bool densityOk(double rho) const {
+    return !(rho < limits_.min_density_ratio * limits_.reference_density ||
+             rho > limits_.max_density_ratio * limits_.reference_density);
+  }
+  bool speedOk(const Vec3& v) const { return !(v.squaredNorm() > limits_.max_speed * limits_.max_speed); }
   GuardLimits limits_;
 };
 
