@@ -1,4 +1,5 @@
 add_executable(unit_tests
+  BalancedPartitionTest.cpp
   BroadPhaseTest.cpp
   ContactCalibrationTest.cpp
   CgalAgreementTest.cpp

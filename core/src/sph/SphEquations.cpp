@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "landslide/BalancedPartition.hpp"
 #include "landslide/ParallelFor.hpp"
 #include "landslide/sph/CubicSplineKernel.hpp"
 #include "landslide/sph/WendlandC2Kernel.hpp"
@@ -22,7 +23,7 @@ void SphEquations::computeArtificialStress(ParticleSet& p) const {
   if (settings_.artificial_stress <= 0.0) return;
   const double eps = settings_.artificial_stress;
   const int dim = domain_.dimension;
-  parallelFor(0, p.size(), [&](std::size_t a) {
+  artificial_stress_cuts_.parallelFor(0, p.size(), [&](std::size_t a) {
     // Only the in-plane block acts in the momentum equation, so 2D rotates the x-y block only.
     const int n = dim;
     Mat3 R = Mat3::Zero();
@@ -148,7 +149,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   pair_weight_.resize(neighbours.pairSlots());
   pair_gradient_.resize(neighbours.pairSlots() * D);
   double* const pair_force = pair_gradient_.data();
-  parallelFor(0, soil, [&](std::size_t a) {
+  pair_cuts_.parallelFor(0, soil, [&](std::size_t a) {
     const double* qa = &pack_[a * kStride];
     const Eigen::Map<const VecD> va(qa + kV);
     const double rho_a = qa[kRho], m_a = qa[kM];
@@ -209,7 +210,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   pair_index_.resize(neighbours.pairSlots());
   pair_end_.resize(soil);
   correction_.resize(soil * D * D);
-  parallelFor(0, soil, [&](std::size_t a) {
+  row_sum_cuts_.parallelFor(0, soil, [&](std::size_t a) {
     const double* qa = &pack_[a * kStride];
     VecD acc = VecD::Zero();
     VecD push = VecD::Zero(), wall_normal = VecD::Zero();
@@ -264,7 +265,7 @@ void SphEquations::strainRatesOf(ParticleSet& p, const NeighbourList& neighbours
   using MatD = Eigen::Matrix<double, D, D>;
   using VecD = Eigen::Matrix<double, D, 1>;
   using L = PackedParticle<D>;
-  parallelFor(0, p.soilCount(), [&](std::size_t a) {
+  strain_rate_cuts_.parallelFor(0, p.soilCount(), [&](std::size_t a) {
     const VecD va = p.velocity[a].template head<D>();
     double drho = 0.0;
     MatD Ld = MatD::Zero();

@@ -129,7 +129,7 @@ std::size_t SphSolver::driftAndUpdateStress(double dt) {
   const bool floor = stage_ == Stage::Dynamic || stage_ == Stage::Runout;
   const double rho0 = settings_.material.density;
   ParticleSet& p = particles_;
-  return firstWhere(0, p.soilCount(), [&](std::size_t a) {
+  return sweep_cuts_.firstWhere(0, p.soilCount(), [&](std::size_t a) {
     p.position[a] += dt * p.velocity[a];  // drift
     walls_->keepInside(p.position[a], p.velocity[a]);
     domain_.wrap(p.position[a]);

@@ -5,14 +5,15 @@
 
 #include "landslide/ParallelFor.hpp"
 
+
 namespace landslide {
 
 template <class Accumulate, class Finish>
-void WallBoundary::forEachWall(ParticleSet& p, const NeighbourList& neighbours, Accumulate&& acc,
-                               Finish&& finish) const {
+void WallBoundary::forEachWall(BalancedPartition& cuts, ParticleSet& p, const NeighbourList& neighbours,
+                               Accumulate&& acc, Finish&& finish) const {
   const double support = kernel_.supportRadius();
   const std::size_t nsoil = p.soilCount();
-  parallelFor(nsoil, p.size(), [&](std::size_t w) {
+  cuts.parallelFor(nsoil, p.size(), [&](std::size_t w) {
     auto sums = acc.zero();
     double sumW = 0.0;
     for (int f : neighbours.of(w)) {
@@ -41,7 +42,7 @@ void WallBoundary::extrapolateStress(ParticleSet& p, const NeighbourList& neighb
       s.rho_r += W * p.density[f] * r;
     }
   } acc{p};
-  forEachWall(p, neighbours, acc, [&](std::size_t w, const Sums& s, double sumW) {
+  forEachWall(stress_cuts_, p, neighbours, acc, [&](std::size_t w, const Sums& s, double sumW) {
     if (sumW <= 0.0) {
       p.stress[w].setZero();
       return;
@@ -59,7 +60,7 @@ void WallBoundary::extrapolateVelocity(ParticleSet& p, const NeighbourList& neig
     Vec3 zero() const { return Vec3::Zero(); }
     void add(Vec3& s, double W, std::size_t f, const Vec3&) const { s += W * p.velocity[f]; }
   } acc{p};
-  forEachWall(p, neighbours, acc, [&](std::size_t w, const Vec3& sumVel, double sumW) {
+  forEachWall(velocity_cuts_, p, neighbours, acc, [&](std::size_t w, const Vec3& sumVel, double sumW) {
     const Vec3 v = sumW > 0.0 ? Vec3(sumVel / sumW) : Vec3::Zero();
     if (p.kind[w] != ParticleKind::FixedWall) {
       const Vec3& n = p.wall_normal[w];

@@ -3,6 +3,7 @@
 // momentum (eq. 2) with Monaghan artificial viscosity and the artificial-stress tensile correction.
 #include <vector>
 
+#include "landslide/BalancedPartition.hpp"
 #include "landslide/Domain.hpp"
 #include "landslide/sph/NeighbourList.hpp"
 #include "landslide/sph/ParticleSet.hpp"
@@ -59,6 +60,8 @@ class SphEquations {
   mutable std::vector<double> pair_weight_;
   mutable std::vector<int> pair_index_;
   mutable std::vector<double> pair_gradient_;
+  // Each heavy loop's split between the threads, learned from its last runs (BalancedPartition).
+  mutable BalancedPartition artificial_stress_cuts_, pair_cuts_, row_sum_cuts_, strain_rate_cuts_;
 };
 
 }  // namespace landslide

@@ -173,6 +173,7 @@ class SphSolver {
   std::unique_ptr<WallBoundary> walls_;
   std::unique_ptr<NeighbourList> neighbours_;
   std::unique_ptr<StateGuard> guard_;
+  BalancedPartition sweep_cuts_;  // the drift and stress sweep's split between the threads
   SolverState last_good_;
   FailureDetector detector_;
   std::vector<Vec3> stage_reference_;

@@ -9,6 +9,7 @@
 // stress-free (its strain is extension: the return mapping puts it at the apex), so it slides over a
 // no-slip base as over a frictionless one, further the finer the spacing (a thinner sheet). The wall's
 // push holds the sheet's weight whatever its stress, so friction on that push decelerates it by mu g.
+#include "landslide/BalancedPartition.hpp"
 #include "landslide/Domain.hpp"
 #include "landslide/geomech/SlopeGeometry.hpp"
 #include "landslide/sph/NeighbourList.hpp"
@@ -40,14 +41,17 @@ class WallBoundary {
   void applyFriction(ParticleSet& p, double dt) const;
 
  private:
-  // Kernel-weighted sums over the soil neighbours of every wall particle.
+  // Kernel-weighted sums over the soil neighbours of every wall particle, split between the threads by
+  // `cuts` (most wall particles lie out of the soil's reach and cost next to nothing).
   template <class Accumulate, class Finish>
-  void forEachWall(ParticleSet& p, const NeighbourList& neighbours, Accumulate&& acc, Finish&& finish) const;
+  void forEachWall(BalancedPartition& cuts, ParticleSet& p, const NeighbourList& neighbours, Accumulate&& acc,
+                   Finish&& finish) const;
 
   const SmoothingKernel& kernel_;
   Domain domain_;
   WallPlanes planes_;
   double friction_;
+  mutable BalancedPartition stress_cuts_, velocity_cuts_;
 };
 
 }  // namespace landslide
