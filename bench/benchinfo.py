@@ -28,9 +28,9 @@ def _cache(build):
     return values
 
 
-def _run(cmd):
+def _run(cmd, cwd=ROOT):
     try:
-        return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=30).stdout.strip()
+        return subprocess.run(cmd, capture_output=True, text=True, cwd=cwd, timeout=30).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         return ""
 
@@ -53,6 +53,10 @@ def machine_info(build=None):
                                  cache.get("CMAKE_CXX_FLAGS_" + build_type.upper(), "")] if x)
     if cache.get("LANDSLIDE_NATIVE_ARCH", "OFF").upper() in ("ON", "TRUE", "1", "YES"):
         flags += " -march=native"  # the option adds it as a compile option, not to CMAKE_CXX_FLAGS
+    # The commit of the tree the build was configured from (a worktree's for a compare build), not ours.
+    source = pathlib.Path(cache.get("CMAKE_HOME_DIRECTORY", "") or ROOT)
+    if not source.is_dir():
+        source = ROOT
     mem_kib = 0
     try:
         for line in open("/proc/meminfo"):
@@ -68,8 +72,8 @@ def machine_info(build=None):
         "compiler": version or compiler,
         "build_type": build_type,
         "flags": flags,
-        "commit": _run(["git", "rev-parse", "HEAD"]),
-        "tree_modified": bool(_run(["git", "status", "--porcelain", "--untracked-files=no"])),
+        "commit": _run(["git", "rev-parse", "HEAD"], source),
+        "tree_modified": bool(_run(["git", "status", "--porcelain", "--untracked-files=no"], source)),
         "omp_num_threads": os.environ.get("OMP_NUM_THREADS"),
     }
 
