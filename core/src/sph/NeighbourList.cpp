@@ -7,7 +7,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "landslide/ParallelFor.hpp"
 
 namespace landslide {
 
@@ -119,7 +118,7 @@ void NeighbourList::build(const std::vector<Vec3>& positions) {
   };
 
   std::vector<std::size_t> counts(n, 0);
-  parallelFor(0, n, [&](std::size_t a) {
+  count_cuts_.parallelFor(0, n, [&](std::size_t a) {
     std::size_t k = 0;
     visit(a, [&](int) { ++k; });
     counts[a] = k;
@@ -127,7 +126,7 @@ void NeighbourList::build(const std::vector<Vec3>& positions) {
   offsets_.assign(n + 1, 0);
   for (std::size_t a = 0; a < n; ++a) offsets_[a + 1] = offsets_[a] + counts[a];
   indices_.resize(offsets_[n]);
-  parallelFor(0, n, [&](std::size_t a) {
+  fill_cuts_.parallelFor(0, n, [&](std::size_t a) {
     std::size_t k = offsets_[a];
     visit(a, [&](int b) { indices_[k++] = b; });
     // Sorted neighbours make every sum independent of the cell layout (determinism).
@@ -139,7 +138,7 @@ void NeighbourList::build(const std::vector<Vec3>& positions) {
   // whole rows (SphEquations::forcesOf), and the 4 bytes a slot are not spent.
   mirror_.resize(dims == 2 ? indices_.size() : 0);
   std::atomic<bool> asymmetric{false};
-  if (dims == 2) parallelFor(0, n, [&](std::size_t a) {
+  if (dims == 2) mirror_cuts_.parallelFor(0, n, [&](std::size_t a) {
     for (std::size_t s = offsets_[a]; s < offsets_[a + 1]; ++s) {
       const std::size_t b = static_cast<std::size_t>(indices_[s]);
       const auto row_b = indices_.begin() + offsets_[b];

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "landslide/BalancedPartition.hpp"
 #include "landslide/Domain.hpp"
 #include "landslide/Types.hpp"
 
@@ -46,6 +47,8 @@ class NeighbourList {
   std::vector<std::size_t> offsets_;
   std::vector<int> indices_;
   std::vector<std::uint32_t> mirror_;
+  // The build's loops split between the threads by what each learned (walls and soil cost differently).
+  BalancedPartition count_cuts_, fill_cuts_, mirror_cuts_;
   std::vector<Vec3> built_positions_;
   std::size_t rebuilds_ = 0;
 };
