@@ -7,7 +7,6 @@
 #include <limits>
 #include <stdexcept>
 
-
 namespace landslide {
 
 NeighbourList::NeighbourList(const Domain& domain, double cutoff, double skin)

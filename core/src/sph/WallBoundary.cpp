@@ -5,7 +5,6 @@
 
 #include "landslide/ParallelFor.hpp"
 
-
 namespace landslide {
 
 template <class Accumulate, class Finish>

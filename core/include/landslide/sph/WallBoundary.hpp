@@ -42,7 +42,7 @@ class WallBoundary {
 
  private:
   // Kernel-weighted sums over the soil neighbours of every wall particle, split between the threads by
-  // `cuts` (most wall particles lie out of the soil's reach and cost next to nothing).
+  // `cuts` (the wall particles far from the soil have no soil neighbour to sum: the work is uneven).
   template <class Accumulate, class Finish>
   void forEachWall(BalancedPartition& cuts, ParticleSet& p, const NeighbourList& neighbours, Accumulate&& acc,
                    Finish&& finish) const;
