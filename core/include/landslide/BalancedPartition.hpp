@@ -83,9 +83,8 @@ class BalancedPartition {
     if (learned) adapt();
   }
 
+  // The first index of thread t's chunk (t = threads: n); cuts_ runs from exactly 0 to exactly 1.
   std::size_t cutIndex(std::size_t t, std::size_t n) const {
-    if (t + 1 >= cuts_.size()) return n;
-    if (t == 0) return 0;
     return std::min(n, static_cast<std::size_t>(cuts_[t] * static_cast<double>(n) + 0.5));
   }
 

@@ -35,7 +35,8 @@ void parallelBlocks(std::size_t begin, std::size_t end, std::size_t block, Body&
 
 // The first index in [begin, end) where `fails` holds, or end: found in parallel (a min-reduction), the
 // index a serial scan would give. Every index is tested, so `fails` may also update its index before
-// testing it (the SPH sweep's drift, stress update and guard); the per-step guards scan every particle.
+// testing it; the DEM's per-step guard scans every grain. BalancedPartition::firstWhere is the same on
+// learned cuts (the SPH sweep's drift, stress update and guard).
 template <class Pred>
 std::size_t firstWhere(std::size_t begin, std::size_t end, Pred&& fails) {
   const long long b = static_cast<long long>(begin), e = static_cast<long long>(end);
