@@ -123,52 +123,6 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     if constexpr (D == 2) return VecD(Eigen::Map<const VecX>(qa) - Eigen::Map<const VecX>(qb));
     else return VecD(domain_.separation(Vec3(Eigen::Map<const VecX>(qa)), Vec3(Eigen::Map<const VecX>(qb))));
   };
-  // What a soil row keeps of its in-support pairs: the sums of eq. 2 and of the correction matrix, and
-  // its pairs packed at the front of the row (neighbour and kernel gradient) for computeStrainRates,
-  // which then visits only those. One accumulation for both pair loops below.
-  struct RowSums {
-    VecD acc, push, wall_normal;
-    MatD Bd;
-    std::size_t packed;
-  };
-  auto startRow = [](std::size_t first_slot) {
-    return RowSums{VecD::Zero(), VecD::Zero(), VecD::Zero(), MatD::Zero(), first_slot};
-  };
-  auto addPair = [&](RowSums& s, int b, const double* qb, const VecD& r, const VecD& g, const VecD& force) {
-    pair_index_[s.packed] = b;
-    Eigen::Map<VecD> packed_gradient(&pair_gradient_[s.packed * D]);
-    packed_gradient = g;
-    ++s.packed;
-    // sum V_b (x_b - x_a) (x) grad W, = I when consistent: positions and volumes are those the strain
-    // rates see (the kick between moves velocities only).
-    if (correct) s.Bd.noalias() -= qb[kVol] * r * g.transpose();
-    if constexpr (FrictionWalls) {
-      // Soil comes first in the particle set: only b past it can be a wall.
-      if (static_cast<std::size_t>(b) >= soil && p.kind[b] == ParticleKind::FrictionWall) {
-        const VecD nw = p.wall_normal[b].template head<D>();
-        const VecD normal = force.dot(nw) * nw;
-        s.acc += normal;
-        s.push += normal;
-        s.wall_normal += nw;
-        return;
-      }
-    }
-    s.acc += force;
-  };
-  auto finishRow = [&](std::size_t a, const RowSums& s) {
-    pair_end_[a] = s.packed;
-    Eigen::Map<MatD> correction(&correction_[a * D * D]);
-    correction = s.Bd;
-    p.acceleration[a].setZero();
-    p.acceleration[a].template head<D>() = s.acc;
-    if constexpr (FrictionWalls) {
-      p.wall_push[a].setZero();
-      p.wall_push[a].template head<D>() = s.push;
-      p.wall_normal[a].setZero();
-      if (s.wall_normal.squaredNorm() > 0.0) p.wall_normal[a].template head<D>() = s.wall_normal.normalized();
-    }
-  };
-
   // Plane strain evaluates each pair once (Newton's third law, as LAMMPS's half lists): the first pass
   // evaluates the pair terms of a and each neighbour b > a (the tail of a's sorted row) and writes, in
   // the pair's slot in either row, the kernel's derivative over r (zero outside the support) and the pair
@@ -191,6 +145,59 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   pair_end_.resize(soil);
   correction_.resize(soil * D * D);
   double* const pair_force = pair_gradient_.data();
+  // What a soil row keeps of its in-support pairs: the sums of eq. 2 and of the correction matrix, and
+  // its pairs packed at the front of the row (neighbour and kernel gradient) for computeStrainRates,
+  // which then visits only those. One accumulation for both pair loops below.
+  struct RowSums {
+    VecD acc, push, wall_normal;
+    MatD Bd;
+    std::size_t packed;
+  };
+  auto startRow = [](std::size_t first_slot) {
+    return RowSums{VecD::Zero(), VecD::Zero(), VecD::Zero(), MatD::Zero(), first_slot};
+  };
+  // The outputs' data pointers and the flags are captured by value, after the resizes: captured by
+  // reference (through the closure and this), they were loaded again for every pair, since the stores
+  // into the packed pairs might have changed them as far as the compiler could tell.
+  int* const index_out = pair_index_.data();
+  double* const gradient_out = pair_gradient_.data();
+  std::size_t* const end_out = pair_end_.data();
+  double* const correction_out = correction_.data();
+  auto addPair = [=, &p](RowSums& s, int b, const double* qb, const VecD& r, const VecD& g, const VecD& force) {
+    index_out[s.packed] = b;
+    Eigen::Map<VecD> packed_gradient(gradient_out + s.packed * D);
+    packed_gradient = g;
+    ++s.packed;
+    // sum V_b (x_b - x_a) (x) grad W, = I when consistent: positions and volumes are those the strain
+    // rates see (the kick between moves velocities only).
+    if (correct) s.Bd.noalias() -= qb[kVol] * r * g.transpose();
+    if constexpr (FrictionWalls) {
+      // Soil comes first in the particle set: only b past it can be a wall.
+      if (static_cast<std::size_t>(b) >= soil && p.kind[b] == ParticleKind::FrictionWall) {
+        const VecD nw = p.wall_normal[b].template head<D>();
+        const VecD normal = force.dot(nw) * nw;
+        s.acc += normal;
+        s.push += normal;
+        s.wall_normal += nw;
+        return;
+      }
+    }
+    s.acc += force;
+  };
+  auto finishRow = [=, &p](std::size_t a, const RowSums& s) {
+    end_out[a] = s.packed;
+    Eigen::Map<MatD> correction(correction_out + a * D * D);
+    correction = s.Bd;
+    p.acceleration[a].setZero();
+    p.acceleration[a].template head<D>() = s.acc;
+    if constexpr (FrictionWalls) {
+      p.wall_push[a].setZero();
+      p.wall_push[a].template head<D>() = s.push;
+      p.wall_normal[a].setZero();
+      if (s.wall_normal.squaredNorm() > 0.0) p.wall_normal[a].template head<D>() = s.wall_normal.normalized();
+    }
+  };
+
   pair_cuts_.parallelFor(0, soil, [&](std::size_t a) {
     const double* qa = &pack_[a * kStride];
     const Eigen::Map<const VecD> va(qa + kV);
@@ -261,14 +268,16 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     if constexpr (!kHalf) finishRow(a, sums);
   });
   if constexpr (kHalf) row_sum_cuts_.parallelFor(0, soil, [&](std::size_t a) {
-    const double* qa = &pack_[a * kStride];
+    const double* const pack = pack_.data();
+    const double* const weight = pair_weight_.data();
+    const double* qa = pack + a * kStride;
     std::size_t slot = neighbours.rowStart(a);
     RowSums sums = startRow(slot);
     for (int b : neighbours.of(a)) {
       const std::size_t s = slot++;
-      const double w = pair_weight_[s];
+      const double w = weight[s];
       if (w == 0.0) continue;  // outside the support
-      const double* qb = &pack_[static_cast<std::size_t>(b) * kStride];
+      const double* qb = pack + static_cast<std::size_t>(b) * kStride;
       const VecD force = Eigen::Map<const VecD>(pair_force + s * D);  // m_b T grad W, read before the packing
       const VecD r = separation(qa, qb);
       addPair(sums, b, qb, r, VecD(w * r), force);
