@@ -270,6 +270,10 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   if constexpr (kHalf) row_sum_cuts_.parallelFor(0, soil, [&](std::size_t a) {
     const double* const pack = pack_.data();
     const double* const weight = pair_weight_.data();
+    // The row's own copies of the accumulation and of the forces' pointer: reached through the closure
+    // (a reference), the stores into the packed pairs made the compiler load them again every slot.
+    const auto add = addPair;
+    const double* const forces = pair_force;
     const double* qa = pack + a * kStride;
     std::size_t slot = neighbours.rowStart(a);
     RowSums sums = startRow(slot);
@@ -278,9 +282,9 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
       const double w = weight[s];
       if (w == 0.0) continue;  // outside the support
       const double* qb = pack + static_cast<std::size_t>(b) * kStride;
-      const VecD force = Eigen::Map<const VecD>(pair_force + s * D);  // m_b T grad W, read before the packing
+      const VecD force = Eigen::Map<const VecD>(forces + s * D);  // m_b T grad W, read before the packing
       const VecD r = separation(qa, qb);
-      addPair(sums, b, qb, r, VecD(w * r), force);
+      add(sums, b, qb, r, VecD(w * r), force);
     }
     finishRow(a, sums);
   });
