@@ -123,21 +123,6 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     if constexpr (D == 2) return VecD(Eigen::Map<const VecX>(qa) - Eigen::Map<const VecX>(qb));
     else return VecD(domain_.separation(Vec3(Eigen::Map<const VecX>(qa)), Vec3(Eigen::Map<const VecX>(qb))));
   };
-  // Plane strain evaluates each pair once (Newton's third law, as LAMMPS's half lists): the first pass
-  // evaluates the pair terms of a and each neighbour b > a (the tail of a's sorted row) and writes, in
-  // the pair's slot in either row, the kernel's derivative over r (zero outside the support) and the pair
-  // force that row's particle receives; the second pass sums each soil row in its own order. The sums are
-  // those of the loop over whole rows bit for bit (the pair terms are symmetric and the forces'
-  // antisymmetric under negation, which rounds exactly), and so do not depend on the thread count.
-  // The pair forces live in pair_gradient_: the second pass reads a slot's force before it writes the
-  // packed gradients, at the same slot or an earlier one of the same row (half the pair storage).
-  // 3D takes whole rows and sums each as it goes, in one pass: the second row's slot of a pair lies far
-  // from the first's there (a hundred candidates a row), and the scattered writes made the 3D slice
-  // slower (bench_sph_throughput --dimension 3 --spacing 0.5 --width 3: 0.28 -> 0.24-0.27 M
-  // particle-steps/s), where plane strain gained 1.63 -> 2.1 M. Summing in the pair loop instead of
-  // storing each force for a second pass gained the slice 6-8% (medians of 16 concurrent pairs), plane
-  // strain unchanged (0.99). T is written once in the loop body, not as a lambda, and the row sums are
-  // started in 3D only: either cost plane strain 2-3% in the pair pass's registers.
   constexpr bool kHalf = D == 2;
   pair_weight_.resize(kHalf ? neighbours.pairSlots() : 0);
   pair_gradient_.resize(neighbours.pairSlots() * D);
@@ -198,6 +183,21 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     }
   };
 
+  // Plane strain evaluates each pair once (Newton's third law, as LAMMPS's half lists): the first pass
+  // evaluates the pair terms of a and each neighbour b > a (the tail of a's sorted row) and writes, in
+  // the pair's slot in either row, the kernel's derivative over r (zero outside the support) and the pair
+  // force that row's particle receives; the second pass sums each soil row in its own order. The sums are
+  // those of the loop over whole rows bit for bit (the pair terms are symmetric and the forces'
+  // antisymmetric under negation, which rounds exactly), and so do not depend on the thread count.
+  // The pair forces live in pair_gradient_: the second pass reads a slot's force before it writes the
+  // packed gradients, at the same slot or an earlier one of the same row (half the pair storage).
+  // 3D takes whole rows and sums each as it goes, in one pass: the second row's slot of a pair lies far
+  // from the first's there (a hundred candidates a row), and the scattered writes made the 3D slice
+  // slower (bench_sph_throughput --dimension 3 --spacing 0.5 --width 3: 0.28 -> 0.24-0.27 M
+  // particle-steps/s), where plane strain gained 1.63 -> 2.1 M. Summing in the pair loop instead of
+  // storing each force for a second pass gained the slice 6-8% (medians of 16 concurrent pairs), plane
+  // strain unchanged (0.99). T is written once in the loop body, not as a lambda, and the row sums are
+  // started in 3D only: either cost plane strain 2-3% in the pair pass's registers.
   pair_cuts_.parallelFor(0, soil, [&](std::size_t a) {
     const double* qa = &pack_[a * kStride];
     const Eigen::Map<const VecD> va(qa + kV);
