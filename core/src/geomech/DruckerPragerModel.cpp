@@ -5,19 +5,20 @@
 namespace landslide {
 
 namespace {
-struct Split {
-  Mat3 S;      // deviatoric stress
+// Pressure and the second invariant of the deviatoric stress S = sigma + P I, from the components:
+// a copy of sigma as S, adjusted on its diagonal, was loaded back in pairs across the single-component
+// stores (store-forwarding stalls, half the return's samples in a profile of the column collapse).
+struct Invariants {
   double P;    // pressure, positive in compression (eq. 5)
   double tau;  // sqrt(S:S / 2)
 };
 // The stress is symmetric: S:S counts each off-diagonal component twice.
-Split split(const Mat3& stress) {
+Invariants invariantsOf(const Mat3& stress) {
   const double P = -(stress(0, 0) + stress(1, 1) + stress(2, 2)) * (1.0 / 3.0);
-  Mat3 S = stress;
-  S.diagonal().array() += P;
-  const double off = S(0, 1) * S(0, 1) + S(0, 2) * S(0, 2) + S(1, 2) * S(1, 2);
-  const double diag = S(0, 0) * S(0, 0) + S(1, 1) * S(1, 1) + S(2, 2) * S(2, 2);
-  return {S, P, std::sqrt(0.5 * diag + off)};
+  const double s00 = stress(0, 0) + P, s11 = stress(1, 1) + P, s22 = stress(2, 2) + P;
+  const double off = stress(0, 1) * stress(0, 1) + stress(0, 2) * stress(0, 2) + stress(1, 2) * stress(1, 2);
+  const double diag = s00 * s00 + s11 * s11 + s22 * s22;
+  return {P, std::sqrt(0.5 * diag + off)};
 }
 }  // namespace
 
@@ -30,20 +31,22 @@ void DruckerPragerModel::setCohesion(double cohesion) {
 }
 
 double DruckerPragerModel::yieldFunction(const Mat3& stress, double plastic_strain) const {
-  const Split s = split(stress);
+  const Invariants s = invariantsOf(stress);
   return s.tau - dp_.alpha * s.P - (dp_.k + material_.hardening * plastic_strain);
 }
 
 PlasticIncrement DruckerPragerModel::returnMap(Mat3& stress, double plastic_strain) const {
-  const Split e = split(stress);  // trial (elastic predictor) state
+  const Invariants e = invariantsOf(stress);  // trial (elastic predictor) state
   const double k = dp_.k + material_.hardening * plastic_strain;
   const double f = e.tau - dp_.alpha * e.P - k;  // eq. 7
   if (f <= 0.0) return {};
   const double dl = f / (G_ + dp_.alpha * dp_.beta * K_ + material_.hardening);  // eq. 15
   const double scale = e.tau > 0.0 ? 1.0 - dl * G_ / e.tau : 0.0;
   if (scale > 0.0) {  // smooth part of the cone (eq. 14)
+    // stress = scale S - P I, component by component in place (S's off-diagonal is the trial's).
     const double P = e.P + K_ * dp_.beta * dl;
-    stress = scale * e.S - P * Mat3::Identity();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) stress(i, j) = i == j ? scale * (stress(i, i) + e.P) - P : scale * stress(i, j);
     return {dl, dl / std::sqrt(3.0)};
   }
   // Apex (eq. 16): deviatoric stress released, pressure returned to the apex tau = 0 = alpha P + k

@@ -312,10 +312,12 @@ void SphEquations::strainRatesOf(ParticleSet& p, const NeighbourList& neighbours
     // sparse to invert, the plain gradient.
     const Eigen::Map<const MatD> Bd(&correction_[a * D * D]);
     if (settings_.gradient_correction && std::abs(Bd.determinant()) > 0.1) Ld = Ld * Bd.inverse();
-    Mat3 L = Mat3::Zero();
-    L.template topLeftCorner<D, D>() = Ld;
     p.density_rate[a] = drho;
-    p.velocity_gradient[a] = L;
+    // Written in place: a 3 x 3 built on the stack and copied out was loaded back across two of its own
+    // part-overlapping stores (a store-forwarding stall on each particle, a sixth of this loop's samples).
+    Mat3& L = p.velocity_gradient[a];
+    L.setZero();
+    L.template topLeftCorner<D, D>() = Ld;
   });
 }
 
