@@ -126,13 +126,13 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   constexpr bool kHalf = D == 2;
   pair_weight_.resize(kHalf ? neighbours.pairSlots() : 0);
   pair_gradient_.resize(neighbours.pairSlots() * D);
-  pair_index_.resize(neighbours.pairSlots());
-  pair_end_.resize(soil);
-  correction_.resize(soil * D * D);
+  pair_index_.resize(kHalf ? 0 : neighbours.pairSlots());
+  pair_end_.resize(kHalf ? 0 : soil);
+  correction_.resize(kHalf ? 0 : soil * D * D);
   double* const pair_force = pair_gradient_.data();
-  // What a soil row keeps of its in-support pairs: the sums of eq. 2 and of the correction matrix, and
-  // its pairs packed at the front of the row (neighbour and kernel gradient) for computeStrainRates,
-  // which then visits only those. One accumulation for both pair loops below.
+  // What a soil row keeps: the sums of eq. 2, and in 3D the correction matrix and its in-support pairs
+  // packed at the front of the row (neighbour and kernel gradient) for computeStrainRates, which then
+  // visits only those. Plane strain's strain rates read the pair weights instead (strainRatesOf).
   struct RowSums {
     VecD acc, push, wall_normal;
     MatD Bd;
@@ -148,7 +148,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   double* const gradient_out = pair_gradient_.data();
   std::size_t* const end_out = pair_end_.data();
   double* const correction_out = correction_.data();
-  auto addPair = [=, &p](RowSums& s, int b, const double* qb, const VecD& r, const VecD& g, const VecD& force) {
+  auto packPair = [=](RowSums& s, int b, const double* qb, const VecD& r, const VecD& g) {
     index_out[s.packed] = b;
     Eigen::Map<VecD> packed_gradient(gradient_out + s.packed * D);
     packed_gradient = g;
@@ -156,6 +156,8 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     // sum V_b (x_b - x_a) (x) grad W, = I when consistent: positions and volumes are those the strain
     // rates see (the kick between moves velocities only).
     if (correct) s.Bd.noalias() -= qb[kVol] * r * g.transpose();
+  };
+  auto addForce = [=, &p](RowSums& s, int b, const VecD& force) {
     if constexpr (FrictionWalls) {
       // Soil comes first in the particle set: only b past it can be a wall.
       if (static_cast<std::size_t>(b) >= soil && p.kind[b] == ParticleKind::FrictionWall) {
@@ -170,9 +172,11 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     s.acc += force;
   };
   auto finishRow = [=, &p](std::size_t a, const RowSums& s) {
-    end_out[a] = s.packed;
-    Eigen::Map<MatD> correction(correction_out + a * D * D);
-    correction = s.Bd;
+    if constexpr (!kHalf) {
+      end_out[a] = s.packed;
+      Eigen::Map<MatD> correction(correction_out + a * D * D);
+      correction = s.Bd;
+    }
     p.acceleration[a].setZero();
     p.acceleration[a].template head<D>() = s.acc;
     if constexpr (FrictionWalls) {
@@ -189,8 +193,8 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   // force that row's particle receives; the second pass sums each soil row in its own order. The sums are
   // those of the loop over whole rows bit for bit (the pair terms are symmetric and the forces'
   // antisymmetric under negation, which rounds exactly), and so do not depend on the thread count.
-  // The pair forces live in pair_gradient_: the second pass reads a slot's force before it writes the
-  // packed gradients, at the same slot or an earlier one of the same row (half the pair storage).
+  // The pair forces live in pair_gradient_ (3D packs its gradients there; plane strain's strain rates
+  // take the weights and the positions instead).
   // 3D takes whole rows and sums each as it goes, in one pass: the second row's slot of a pair lies far
   // from the first's there (a hundred candidates a row), and the scattered writes made the 3D slice
   // slower (bench_sph_throughput --dimension 3 --spacing 0.5 --width 3: 0.28 -> 0.24-0.27 M
@@ -262,29 +266,24 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
           force_b = m_a * T * g_b;
         }
       } else {
-        addPair(sums, static_cast<int>(b), qb, r, g, VecD(qb[kM] * T * g));
+        packPair(sums, static_cast<int>(b), qb, r, g);
+        addForce(sums, static_cast<int>(b), VecD(qb[kM] * T * g));
       }
     }
     if constexpr (!kHalf) finishRow(a, sums);
   });
   if constexpr (kHalf) row_sum_cuts_.parallelFor(0, soil, [&](std::size_t a) {
-    const double* const pack = pack_.data();
     const double* const weight = pair_weight_.data();
     // The row's own copies of the accumulation and of the forces' pointer: reached through the closure
-    // (a reference), the stores into the packed pairs made the compiler load them again every slot.
-    const auto add = addPair;
+    // (a reference), the compiler loaded them again every slot.
+    const auto add = addForce;
     const double* const forces = pair_force;
-    const double* qa = pack + a * kStride;
     std::size_t slot = neighbours.rowStart(a);
     RowSums sums = startRow(slot);
     for (int b : neighbours.of(a)) {
       const std::size_t s = slot++;
-      const double w = weight[s];
-      if (w == 0.0) continue;  // outside the support
-      const double* qb = pack + static_cast<std::size_t>(b) * kStride;
-      const VecD force = Eigen::Map<const VecD>(forces + s * D);  // m_b T grad W, read before the packing
-      const VecD r = separation(qa, qb);
-      add(sums, b, qb, r, VecD(w * r), force);
+      if (weight[s] == 0.0) continue;  // outside the support
+      add(sums, b, Eigen::Map<const VecD>(forces + s * D));  // m_b T grad W
     }
     finishRow(a, sums);
   });
@@ -295,23 +294,49 @@ void SphEquations::strainRatesOf(ParticleSet& p, const NeighbourList& neighbours
   using MatD = Eigen::Matrix<double, D, D>;
   using VecD = Eigen::Matrix<double, D, 1>;
   using L = PackedParticle<D>;
+  const bool correct = settings_.gradient_correction;
   strain_rate_cuts_.parallelFor(0, p.soilCount(), [&](std::size_t a) {
     const VecD va = p.velocity[a].template head<D>();
     double drho = 0.0;
     MatD Ld = MatD::Zero();
-    for (std::size_t slot = neighbours.rowStart(a); slot < pair_end_[a]; ++slot) {
-      const int b = pair_index_[slot];
-      const double* qb = &pack_[static_cast<std::size_t>(b) * L::kStride];  // m and V (the velocity is new)
-      const Eigen::Map<const VecD> g(&pair_gradient_[slot * D]);
-      const VecD vab = va - p.velocity[b].template head<D>();
-      drho += qb[L::kM] * vab.dot(g);                  // eq. 1
-      Ld.noalias() -= qb[L::kVol] * vab * g.transpose();  // sum V_b (v_b - v_a) (x) grad W
+    auto addPair = [&](std::size_t b, const double* qb, const VecD& g) {
+      const VecD vab = va - p.velocity[b].template head<D>();  // the kicked velocities
+      drho += qb[L::kM] * vab.dot(g);                         // eq. 1
+      Ld.noalias() -= qb[L::kVol] * vab * g.transpose();      // sum V_b (v_b - v_a) (x) grad W
+    };
+    MatD Bd;
+    if constexpr (D == 2) {
+      // Plane strain: the row's slots with their kernel weights from the pair pass (zero outside the
+      // support), grad W = w r from the packed positions, which have not moved since, and the correction
+      // sum here too. Packing the in-support pairs in the force pass for this loop, and reading them
+      // back, cost more than evaluating r again.
+      const double* const pack = pack_.data();
+      const double* const weight = pair_weight_.data();
+      const double* qa = pack + a * L::kStride;
+      Bd.setZero();
+      std::size_t slot = neighbours.rowStart(a);
+      for (int nb : neighbours.of(a)) {
+        const double w = weight[slot++];
+        if (w == 0.0) continue;
+        const std::size_t b = static_cast<std::size_t>(nb);
+        const double* qb = pack + b * L::kStride;
+        const VecD r = Eigen::Map<const VecD>(qa) - Eigen::Map<const VecD>(qb);
+        const VecD g = w * r;
+        // sum V_b (x_b - x_a) (x) grad W, = I when consistent
+        if (correct) Bd.noalias() -= qb[L::kVol] * r * g.transpose();
+        addPair(b, qb, g);
+      }
+    } else {
+      for (std::size_t slot = neighbours.rowStart(a); slot < pair_end_[a]; ++slot) {
+        const std::size_t b = static_cast<std::size_t>(pair_index_[slot]);
+        addPair(b, &pack_[b * L::kStride], VecD(Eigen::Map<const VecD>(&pair_gradient_[slot * D])));
+      }
+      Bd = Eigen::Map<const MatD>(&correction_[a * D * D]);
     }
     // The closed-form (cofactor) inverse of the D x D block: a full-pivot LU of the 3 x 3 went through
     // Eigen's general triangular solves and was 18% of a plane-strain step. Where the support is too
     // sparse to invert, the plain gradient.
-    const Eigen::Map<const MatD> Bd(&correction_[a * D * D]);
-    if (settings_.gradient_correction && std::abs(Bd.determinant()) > 0.1) Ld = Ld * Bd.inverse();
+    if (correct && std::abs(Bd.determinant()) > 0.1) Ld = Ld * Bd.inverse();
     p.density_rate[a] = drho;
     // Written in place: a 3 x 3 built on the stack and copied out was loaded back across two of its own
     // part-overlapping stores (a store-forwarding stall on each particle, a sixth of this loop's samples).

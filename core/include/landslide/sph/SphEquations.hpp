@@ -47,16 +47,16 @@ class SphEquations {
   double sound_speed_;
   double w_spacing_;  // W(dx), the normaliser of the artificial-stress factor
   // Per-step scratch of computeForces, read again by computeStrainRates (the positions and densities do
-  // not change between the two): per particle a packed record (x, v, rho, m, V = m/rho, sigma/rho^2), per
-  // soil particle the correction sum B (D x D) and the end of its packed in-support pairs, and per pair
-  // slot the neighbour and its kernel gradient (D values).
+  // not change between the two): per particle a packed record (x, v, rho, m, V = m/rho, sigma/rho^2);
+  // in 3D, per soil particle the correction sum B (D x D) and the end of its packed in-support pairs, and
+  // per pair slot the neighbour and its kernel gradient (D values).
   mutable std::vector<double> pack_;
   mutable std::vector<char> has_r_;
   mutable std::vector<double> correction_;
   mutable std::vector<std::size_t> pair_end_;
-  // Per pair slot, from the pass that evaluates each pair once: the kernel's derivative over r (zero
-  // outside the support); the force m_b T grad W the row's particle receives is kept in pair_gradient_
-  // until the second pass packs the gradients there.
+  // Plane strain, per pair slot, from the pass that evaluates each pair once: the kernel's derivative
+  // over r (zero outside the support), which the strain rates read again, and in pair_gradient_ the force
+  // m_b T grad W the row's particle receives, which the row sums add up.
   mutable std::vector<double> pair_weight_;
   mutable std::vector<int> pair_index_;
   mutable std::vector<double> pair_gradient_;
