@@ -244,8 +244,9 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
       MatD T = sa + Eigen::Map<const MatD>(qb + kS);  // eq. 2
       const double vr = (va - Eigen::Map<const VecD>(qb + kV)).dot(r);
       if (vr < 0.0) {  // Monaghan (1992) viscosity, approaching pairs only
-        const double mu = hh * vr / (d2 + eta2);
-        const double Pi = (-alpha_c * mu + beta * mu * mu) / (0.5 * (rho_a + rho_b));
+        // mu = h vr / (r^2 + 0.01 h^2), Pi = (-alpha c mu + beta mu^2) / rho_ab over one division.
+        const double x = hh * vr, q = d2 + eta2;
+        const double Pi = x * (beta * x - alpha_c * q) / (q * q * (0.5 * (rho_a + rho_b)));
         // As a whole-matrix update (the off-diagonal terms minus an exact zero), not two scalar stores
         // into T that its packet loads then wait on: the same values, a third of the pair loop's time.
         T -= Pi * MatD::Identity();
