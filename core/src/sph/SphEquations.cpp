@@ -229,8 +229,15 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
       const double d2 = r.squaredNorm();
       if (d2 >= s2) {
         if constexpr (kHalf) {
+          // A zero force too, so that the row sums and the strain rates add such a slot's exact zeros
+          // instead of branching on it: once the flow has mixed the particles, which slots of a row lie
+          // outside the support is random, and the mispredicted branches cost more than the adds.
           weight[slot] = 0.0;
-          if (b_soil) weight[mirror] = 0.0;
+          force[slot * D] = force[slot * D + 1] = 0.0;
+          if (b_soil) {
+            weight[mirror] = 0.0;
+            force[mirror * D] = force[mirror * D + 1] = 0.0;
+          }
         }
         continue;
       }
@@ -283,7 +290,9 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     RowSums sums = startRow(slot);
     for (int b : neighbours.of(a)) {
       const std::size_t s = slot++;
-      if (weight[s] == 0.0) continue;  // outside the support
+      if constexpr (FrictionWalls) {
+        if (weight[s] == 0.0) continue;  // outside the support: no wall normal to count
+      }
       add(sums, b, Eigen::Map<const VecD>(forces + s * D));  // m_b T grad W
     }
     finishRow(a, sums);
@@ -317,8 +326,7 @@ void SphEquations::strainRatesOf(ParticleSet& p, const NeighbourList& neighbours
       Bd.setZero();
       std::size_t slot = neighbours.rowStart(a);
       for (int nb : neighbours.of(a)) {
-        const double w = weight[slot++];
-        if (w == 0.0) continue;
+        const double w = weight[slot++];  // zero outside the support: exact zeros, no branch
         const std::size_t b = static_cast<std::size_t>(nb);
         const double* qb = pack + b * L::kStride;
         const VecD r = Eigen::Map<const VecD>(qa) - Eigen::Map<const VecD>(qb);
