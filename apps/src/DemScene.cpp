@@ -151,6 +151,7 @@ DemSetupSettings demSetupSettingsFrom(const Scene& s, const std::filesystem::pat
   st.max_overlap_ratio = s.number("dem.max_overlap_ratio");
   st.rest_kinetic_energy = s.number("dem.rest_kinetic_energy_ratio") * m * g * d;
   st.rest_time = s.number("dem.rest_time");
+  out.runout_rest_peak_fraction = s.number("dem.rest_kinetic_energy_fraction");
   if (out.setup == "incline") {
     st.periodic_z = false;
   } else {

@@ -23,6 +23,8 @@ struct DemSetupSettings {
   double settle_time = 2.0, end_time = 10.0, output_interval = 0.25, history_interval = 0.01;
   double gravity = 9.81;
   double gate_speed = 0.0;  // repose: m/s, resolved (never 0)
+  // The run-out's (not the settling's) rest rule against the peak kinetic energy since the release.
+  double runout_rest_peak_fraction = 0.0;
   // The slice's sides as walls (a channel) instead of periodic, with their own sliding friction.
   bool side_walls = false;
   double side_wall_friction = 0.5;

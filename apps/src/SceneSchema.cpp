@@ -197,8 +197,9 @@ std::vector<KeySpec> buildKeys() {
                        "gravity, mean diameter) ..."));
   k.push_back(positive("dem.rest_time", "0.05", "s", "... for this long"));
   k.push_back(number("dem.rest_kinetic_energy_fraction", "0", 0.0, 1.0, "",
-                     "or, in the landslide's run-out, when the total kinetic energy stays below this fraction of "
-                     "its peak for dem.rest_time (0: off)", true, false));
+                     "or, in a run-out (the landslide's, a column collapse's or a repose heap's after the release), "
+                     "when the total kinetic energy stays below this fraction of its peak for dem.rest_time "
+                     "(0: off)", true, false));
   k.push_back(positive("dem.settle_time", "2.0", "s",
                        "longest settling of the column or packing before the gate is lifted (or the run ends)"));
   k.push_back(positive("column.width", "0.1", "m", "initial length L0 of the column (and the packing box width)"));

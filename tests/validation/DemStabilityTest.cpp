@@ -330,6 +330,39 @@ TEST(DemStability, RestAtAFractionOfThePeakKineticEnergyAndItsRestart) {
   EXPECT_EQ(again.stepCount(), solver.stepCount());
 }
 
+// The same rule turned on part way (a set-up's run-out after its settling): the peak is kept while the
+// rule is off, so the run comes to rest at the very step of a run with the rule on from the start.
+TEST(DemStability, RestRuleTurnedOnLaterMeasuresAgainstThePeakSinceTheStart) {
+  DemSettings s;
+  s.normal_law = "linear";
+  s.tangential_law = "linear";
+  s.contact.normal_stiffness = 1e4;
+  s.contact.restitution = 0.5;
+  s.contact.friction = 0.0;
+  s.wall_friction = 0.0;
+  s.rest_kinetic_energy = 1e-300;  // the per-particle rule off
+  s.rest_time = 0.02;
+  auto make = [&](double fraction) {
+    DemSettings t = s;
+    t.rest_peak_kinetic_energy_fraction = fraction;
+    DemParticles p;
+    p.add(SuperQuadric::sphere(0.005), 2500.0, Vec3(0.0, 0.05, 0.0));
+    DemSolver solver(t, std::move(p));
+    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
+    return solver;
+  };
+  DemSolver throughout = make(1e-3);
+  ASSERT_TRUE(throughout.runUntilRest(2.0, [](const DemSolver&) {}));
+  DemSolver later = make(0.0);
+  while (later.time() < 0.2) later.step();  // past the first impact, the peak, with the rule off
+  ASSERT_FALSE(later.atRest());
+  later.setRestPeakKineticEnergyFraction(1e-3);
+  ASSERT_TRUE(later.continueUntilRest(2.0, [](const DemSolver&) {}));
+  std::printf("at rest at t = %.4f s with the rule on throughout, %.4f s turned on at 0.2 s\n", throughout.time(),
+              later.time());
+  EXPECT_EQ(later.stepCount(), throughout.stepCount());
+}
+
 TEST(DemStability, AFreeSpinTurnsTheGrainByTheAngleOfItsAngularVelocity) {
   // A sphere spinning in free space (no gravity, no walls) about a fixed axis: after t its orientation
   // is the rotation by |w| t about w, whichever way drift() composes the per-step turns (the series

@@ -132,6 +132,9 @@ PhaseRecord DemSetupRunoutPhase::run(RunContext& c) {
   DemSetupRun& r = runOf(c);
   const auto wall0 = Clock::now();
   PhaseRecord rec = started(name(), r);
+  // A heap's body comes to rest while a grain or two may roll on along the floor for seconds (an n = 3
+  // super-quadric heap: 20 s); the rule against the peak since the release lets the deposit decide.
+  r.solver.setRestPeakKineticEnergyFraction(r.scene.runout_rest_peak_fraction);
   r.progress.runout_rest_reached =
       r.solver.continueUntilRest(std::max(r.progress.release_time, r.scene.end_time), r.after_step);
   // Stopped by time.end before rest: a restart with a later end goes on.

@@ -550,11 +550,11 @@ void DemSolver::updateRest() {
   // One pass over the grains for both rules (meanKineticEnergy() is this total over the count).
   const double ke = kineticEnergy();
   const double mean = particles_.size() ? ke / particles_.size() : 0.0;
-  bool quiet_against_peak = false;
-  if (settings_.rest_peak_kinetic_energy_fraction > 0.0) {
-    peak_kinetic_energy_ = std::max(peak_kinetic_energy_, ke);
-    quiet_against_peak = ke < settings_.rest_peak_kinetic_energy_fraction * peak_kinetic_energy_;
-  }
+  // The peak is kept whether or not the rule is on, so that a phase turning it on later measures
+  // against the whole motion since the release.
+  peak_kinetic_energy_ = std::max(peak_kinetic_energy_, ke);
+  const bool quiet_against_peak = settings_.rest_peak_kinetic_energy_fraction > 0.0 &&
+                                  ke < settings_.rest_peak_kinetic_energy_fraction * peak_kinetic_energy_;
   if (quiet_against_peak || mean < settings_.rest_kinetic_energy) {
     if (rest_since_ < 0.0) rest_since_ = time_;
   } else {

@@ -104,6 +104,9 @@ class DemSolver {
   double meanKineticEnergy() const { return particles_.size() ? kineticEnergy() / particles_.size() : 0.0; }
   double gravitationalEnergy() const;  // - sum m g.x
   bool atRest() const { return rest_since_ >= 0.0 && time_ - rest_since_ >= settings_.rest_time; }
+  // Turns the rest rule against the peak kinetic energy on (or off) from now, for a run whose earlier
+  // phases must not stop on it (a set-up's settling); the peak counts from the last mutableParticles().
+  void setRestPeakKineticEnergyFraction(double fraction) { settings_.rest_peak_kinetic_energy_fraction = fraction; }
   // The shortest collision time of the scene's particles (pairs and walls), used for the time step.
   double collisionTime() const;
   // `fraction` of the collision time, or the normal law's largest stable fraction where that is smaller.
