@@ -50,7 +50,7 @@ ContactResult evaluateContact(const Normal& normal_law, const Tangential& tangen
   r.normal_force = normal.force;
   const double kn = normal.stiffness;
   const Vec3 vt = v_rel - rate * n;
-  const Vec3 ft = tangential_law.force(vt, n, r.normal_force, g.overlap, kn, p, dt, h.tangential);
+  const Vec3 ft = tangential_law.force(vt, n, normal, g.overlap, p, dt, h.tangential);
   r.force_on_a = -r.normal_force * n + ft;
   const Vec3 m_roll =
       rolling_law.torque(a.angular_velocity - b.angular_velocity, n, r.normal_force, kn, p, dt, h.rolling);

@@ -24,15 +24,16 @@ class HertzLaw final : public NormalContactLaw {
   double c_;
 };
 
-// F = K d^(3/2) + c sqrt(K m*) d^(1/4) d', k = dF/dd = 3/2 K d^(1/2), E = 2/5 K d^(5/2), with sqrt(R*)
-// (in K), sqrt(d) and d^(1/4) taken once: every contact of a step comes here, four square roots where
-// the three quantities apart took eight.
+// F = K d^(3/2) + c sqrt(K m*) d^(1/4) d', k = dF/dd = 3/2 K d^(1/2), E = 2/5 K d^(5/2), written with
+// the contact radius a = sqrt(R* d): K d^(3/2) = 4/3 E* a d, k = 2 E* a, E = 8/15 E* a d^2 and
+// sqrt(K m*) d^(1/4) = sqrt(4/3 E* a m*). Every contact of a step comes here: two square roots (a and
+// the dashpot's) where K, sqrt(d) and d^(1/4) took four, and a is the Mindlin law's too.
 inline NormalResponse HertzLaw::respond(double d, double rate, const PairProperties& p) const {
-  const double K = 4.0 / 3.0 * p.effective_modulus * std::sqrt(p.effective_radius);
-  const double s = std::sqrt(d);
-  const double d4 = std::sqrt(s);
-  return {std::max(0.0, K * d * d4 * d4 + c_ * std::sqrt(K * p.effective_mass) * d4 * rate), 1.5 * K * s,
-          0.4 * K * d * d * s};
+  const double a = std::sqrt(p.effective_radius * d);
+  const double Ea = p.effective_modulus * a;
+  const double elastic = 4.0 / 3.0 * Ea * d;
+  return {std::max(0.0, elastic + c_ * std::sqrt(4.0 / 3.0 * Ea * p.effective_mass) * rate), 2.0 * Ea,
+          0.4 * elastic * d, a};
 }
 
 }  // namespace landslide::dem

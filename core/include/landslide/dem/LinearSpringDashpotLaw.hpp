@@ -17,7 +17,7 @@ class LinearSpringDashpotLaw final : public NormalContactLaw {
   double elasticEnergy(double overlap, const PairProperties&) const override { return 0.5 * k_ * overlap * overlap; }
   // The three at once, inline for the DEM pair loop (ContactModel::withLaws); the same values.
   NormalResponse respond(double overlap, double overlap_rate, const PairProperties& p) const override {
-    return {force(overlap, overlap_rate, p), stiffness(overlap, p), elasticEnergy(overlap, p)};
+    return {force(overlap, overlap_rate, p), stiffness(overlap, p), elasticEnergy(overlap, p), -1.0};
   }
   double collisionTime(const PairProperties& p, double impact_speed) const override;
   // An explicit dashpot is stable only while dt c / m* stays small: with restitution below 0.3 (the

@@ -14,6 +14,9 @@ struct NormalResponse {
   double force = 0.0;
   double stiffness = 0.0;
   double elastic_energy = 0.0;
+  // The Hertzian contact radius sqrt(R* d) where the law takes it anyway (Hertz), for the Mindlin
+  // tangential law to reuse; < 0 where the law has none.
+  double contact_radius = -1.0;
 };
 
 class NormalContactLaw {
@@ -29,7 +32,7 @@ class NormalContactLaw {
   // force, stiffness and elasticEnergy at once: a law overrides it where the three share their costly
   // parts (Hertz: the square roots), with the same values as the three calls.
   virtual NormalResponse respond(double overlap, double overlap_rate, const PairProperties& p) const {
-    return {force(overlap, overlap_rate, p), stiffness(overlap, p), elasticEnergy(overlap, p)};
+    return {force(overlap, overlap_rate, p), stiffness(overlap, p), elasticEnergy(overlap, p), -1.0};
   }
   // Duration of an undamped collision at impact speed v (for the time step).
   virtual double collisionTime(const PairProperties& p, double impact_speed) const = 0;

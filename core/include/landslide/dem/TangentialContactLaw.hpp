@@ -9,6 +9,7 @@
 
 #include "landslide/Types.hpp"
 #include "landslide/dem/ContactProperties.hpp"
+#include "landslide/dem/NormalContactLaw.hpp"
 
 namespace landslide::dem {
 
@@ -17,9 +18,10 @@ class TangentialContactLaw {
   virtual ~TangentialContactLaw() = default;
   virtual std::string name() const = 0;
   // Tangential force on the first body, given its tangential velocity relative to the second at the
-  // contact point. `spring` is the stored tangential displacement (updated here).
-  virtual Vec3 force(const Vec3& tangential_velocity, const Vec3& normal, double normal_force, double overlap,
-                     double normal_stiffness, const PairProperties& p, double dt, Vec3& spring) const = 0;
+  // contact point and the normal law's response at this overlap. `spring` is the stored tangential
+  // displacement (updated here).
+  virtual Vec3 force(const Vec3& tangential_velocity, const Vec3& normal, const NormalResponse& normal_response,
+                     double overlap, const PairProperties& p, double dt, Vec3& spring) const = 0;
 
  protected:
   // The shared spring-dashpot with Coulomb slip (Cundall-Strack): rotate the stored displacement onto
@@ -36,8 +38,8 @@ class LinearTangentialLaw final : public TangentialContactLaw {
  public:
   explicit LinearTangentialLaw(const ContactParameters& c);
   std::string name() const override { return "linear"; }
-  Vec3 force(const Vec3& vt, const Vec3& n, double fn, double overlap, double kn, const PairProperties& p, double dt,
-             Vec3& spring) const override;
+  Vec3 force(const Vec3& vt, const Vec3& n, const NormalResponse& normal, double overlap, const PairProperties& p,
+             double dt, Vec3& spring) const override;
 
  private:
   double ratio_, zeta_;
@@ -48,8 +50,8 @@ class MindlinTangentialLaw final : public TangentialContactLaw {
  public:
   explicit MindlinTangentialLaw(const ContactParameters& c);
   std::string name() const override { return "mindlin"; }
-  Vec3 force(const Vec3& vt, const Vec3& n, double fn, double overlap, double kn, const PairProperties& p, double dt,
-             Vec3& spring) const override;
+  Vec3 force(const Vec3& vt, const Vec3& n, const NormalResponse& normal, double overlap, const PairProperties& p,
+             double dt, Vec3& spring) const override;
 
  private:
   double beta_;
@@ -86,17 +88,23 @@ class MindlinTangentialLaw final : public TangentialContactLaw {
   return ft;
 }
 
-inline Vec3 LinearTangentialLaw::force(const Vec3& vt, const Vec3& n, double fn, double, double kn,
-                                       const PairProperties& p, double dt, Vec3& spring) const {
-  const double kt = ratio_ * kn;
-  return coulombSpring(kt, 2.0 * zeta_ * std::sqrt(kt * p.effective_mass), p.friction, fn, vt, n, dt, spring);
+[[gnu::always_inline]] inline Vec3 LinearTangentialLaw::force(const Vec3& vt, const Vec3& n,
+                                                              const NormalResponse& normal, double,
+                                                              const PairProperties& p, double dt, Vec3& spring) const {
+  const double kt = ratio_ * normal.stiffness;
+  return coulombSpring(kt, 2.0 * zeta_ * std::sqrt(kt * p.effective_mass), p.friction, normal.force, vt, n, dt,
+                       spring);
 }
 
-inline Vec3 MindlinTangentialLaw::force(const Vec3& vt, const Vec3& n, double fn, double overlap, double,
-                                        const PairProperties& p, double dt, Vec3& spring) const {
-  const double kt = 8.0 * p.effective_shear_modulus * std::sqrt(p.effective_radius * overlap);
+// Always inline: GCC kept it out of line, a call per contact (a fifth of a dense bed's samples).
+[[gnu::always_inline]] inline Vec3 MindlinTangentialLaw::force(const Vec3& vt, const Vec3& n,
+                                                              const NormalResponse& normal, double overlap,
+                                                              const PairProperties& p, double dt, Vec3& spring) const {
+  // The contact radius sqrt(R* d) from the normal law where it has it (Hertz), one square root less.
+  const double a = normal.contact_radius >= 0.0 ? normal.contact_radius : std::sqrt(p.effective_radius * overlap);
+  const double kt = 8.0 * p.effective_shear_modulus * a;
   const double damping = 2.0 * std::sqrt(5.0 / 6.0) * beta_ * std::sqrt(kt * p.effective_mass);
-  return coulombSpring(kt, damping, p.friction, fn, vt, n, dt, spring);
+  return coulombSpring(kt, damping, p.friction, normal.force, vt, n, dt, spring);
 }
 
 }  // namespace landslide::dem
