@@ -1,6 +1,7 @@
 # The physics: plain C++ with Eigen and OpenMP, no VTK.
 add_library(landslide_core
   src/geomech/ConstitutiveModel.cpp
+  src/sph/ArtificialStressFactor.cpp
   src/sph/CubicSplineKernel.cpp
   src/geomech/DruckerPragerModel.cpp
   src/geomech/FailureDetector.cpp

@@ -1,4 +1,5 @@
 add_executable(unit_tests
+  ArtificialStressFactorTest.cpp
   BalancedPartitionTest.cpp
   BroadPhaseTest.cpp
   ContactCalibrationTest.cpp

@@ -17,7 +17,7 @@ namespace landslide {
 SphEquations::SphEquations(const SmoothingKernel& kernel, const Domain& domain, const SphSettings& settings,
                            double spacing, double sound_speed)
     : kernel_(kernel), domain_(domain), settings_(settings), sound_speed_(sound_speed),
-      w_spacing_(kernel.value(spacing)) {}
+      art_factor_(kernel, spacing, settings.artificial_stress_exponent) {}
 
 void SphEquations::computeArtificialStress(ParticleSet& p) const {
   if (settings_.artificial_stress <= 0.0) return;
@@ -96,7 +96,6 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   const double h = kernel.smoothingLength();
   const double support2 = kernel.supportRadius() * kernel.supportRadius();
   const bool use_art_stress = settings_.artificial_stress > 0.0;
-  const double n_exp = settings_.artificial_stress_exponent;
   const bool correct = settings_.gradient_correction;
   const std::size_t n = p.size();
   // What a pair reads of its neighbour b, once a particle and packed in one record (PackedParticle):
@@ -286,11 +285,11 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
       }
       const VecD g = w * r;
       const double rho_b = qb[kRho];
-      // The artificial stress's power f^n (most soil is in compression: no pow then). In 3D before T
-      // exists, so that T is not live across the call; plane strain measured 1-3% slower so, and takes it
-      // where T needs it.
+      // The artificial stress's weight f^n (most soil is in compression: none then), from its table. In
+      // 3D before T exists (when it was libm's pow, so that T was not live across the call; plane strain
+      // measured 1-3% slower so, and takes it where T needs it).
       const bool art = use_art_stress && (has_r_a || has_r_[b]);
-      auto artFactor = [&] { return std::pow(kern.value(d) / w_spacing_, n_exp); };
+      auto artFactor = [&] { return art_factor_(d); };
       double art_factor = 0.0;
       if constexpr (!kHalf) art_factor = art ? artFactor() : 0.0;
       // T (eq. 2). In 3D held as its three columns, each a vector of its own: as one 3x3 matrix GCC kept

@@ -5,6 +5,7 @@
 
 #include "landslide/BalancedPartition.hpp"
 #include "landslide/Domain.hpp"
+#include "landslide/sph/ArtificialStressFactor.hpp"
 #include "landslide/sph/NeighbourList.hpp"
 #include "landslide/sph/ParticleSet.hpp"
 #include "landslide/sph/SmoothingKernel.hpp"
@@ -45,7 +46,7 @@ class SphEquations {
   Domain domain_;
   SphSettings settings_;
   double sound_speed_;
-  double w_spacing_;  // W(dx), the normaliser of the artificial-stress factor
+  ArtificialStressFactor art_factor_;  // f^n, f = W(r) / W(dx)
   // Per-step scratch of computeForces, read again by computeStrainRates (the positions and densities do
   // not change between the two): per particle a packed record (x, v, rho, m, V = m/rho, sigma/rho^2);
   // in 3D, per soil particle the correction sum B (D x D) and the end of its packed in-support pairs, and
