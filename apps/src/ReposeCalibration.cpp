@@ -208,6 +208,27 @@ ReposeCalibration calibrateRepose(const ReposeCalibrationSpec& spec, const Scene
                             {"trials", tj},
                             {"scene_file", spec.origin},
                             {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  // What one trial's angle is worth: the heaps of the calibrated trial scatter (sample standard
+  // deviation over its seeds; unknown from one heap). The paper's ellipsoids on a 650-grain heap at one
+  // friction stood at 19.1-24.5 deg (standard deviation 2.1 deg, five seeds): a single heap then lands
+  // within the 1 deg tolerance by luck, and the friction found is not the material's.
+  summary["seed_scatter_deg"] = nullptr;
+  if (best.ok && best.seed_angles.size() > 1) {
+    const double n = static_cast<double>(best.seed_angles.size());
+    double sum = 0.0, sq = 0.0;
+    for (double a : best.seed_angles) sum += a;
+    for (double a : best.seed_angles) sq += (a - sum / n) * (a - sum / n);
+    const double scatter = std::sqrt(sq / (n - 1.0));
+    summary["seed_scatter_deg"] = scatter;
+    if (scatter > tol) {
+      std::ostringstream w;
+      w << "the calibrated trial's " << best.seed_angles.size() << " heaps scatter by " << scatter
+        << " deg (standard deviation), more than the " << tol
+        << " deg tolerance: a larger heap (column.width, column.height) or more --seeds";
+      summary["warning"] = w.str();
+      std::cerr << "landslide: warning: " << w.str() << "\n";
+    }
+  }
   if (spec.target_solid_fraction) {
     // Reported, not searched: the solid fraction follows from the shapes and the friction found.
     summary["target_solid_fraction"] = *spec.target_solid_fraction;

@@ -449,6 +449,7 @@ TEST(Calibrate, GrainFrictionForATargetAngleOfReposeWithinOneDegree) {
   EXPECT_NEAR(s["target_repose_deg"].get<double>(), 15.0, 1e-12);
   EXPECT_NEAR(s["angle_of_repose_deg"].get<double>(), 15.0, 1.0);
   EXPECT_TRUE(s["within_tolerance"].get<bool>());
+  EXPECT_TRUE(s["seed_scatter_deg"].is_null());  // one heap a trial: its scatter is not measured
   EXPECT_GT(s["solid_fraction"].get<double>(), 0.5);
   const double mu = s["calibrated"]["contact.friction"].get<double>();
   EXPECT_GT(mu, 0.05);
