@@ -279,7 +279,10 @@ TEST(DemStability, VerletSkinOfTheCandidatePairsChangesNoTrajectory) {
 // the kinetic energy has stayed below the fraction of its peak (the first impact) for rest_time, not
 // before; and a run restored from a state taken between the bounces (the peak is in the state) ends at
 // the same step.
-TEST(DemStability, RestAtAFractionOfThePeakKineticEnergyAndItsRestart) {
+namespace {
+// A 1 cm sphere dropped 4.5 cm onto a frictionless floor (linear contacts, e = 0.5), with only the
+// peak-fraction rest rule (`fraction` of the peak kinetic energy for 0.02 s; 0: no rule at all).
+DemSolver bouncingSphere(double fraction) {
   DemSettings s;
   s.normal_law = "linear";
   s.tangential_law = "linear";
@@ -290,14 +293,18 @@ TEST(DemStability, RestAtAFractionOfThePeakKineticEnergyAndItsRestart) {
   s.gravity = Vec3(0.0, -9.81, 0.0);
   s.rest_kinetic_energy = 1e-300;  // the per-particle rule off
   s.rest_time = 0.02;
-  s.rest_peak_kinetic_energy_fraction = 1e-3;
-  auto make = [&] {
-    DemParticles p;
-    p.add(SuperQuadric::sphere(0.005), 2500.0, Vec3(0.0, 0.05, 0.0));
-    DemSolver solver(s, std::move(p));
-    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
-    return solver;
-  };
+  s.rest_peak_kinetic_energy_fraction = fraction;
+  DemParticles p;
+  p.add(SuperQuadric::sphere(0.005), 2500.0, Vec3(0.0, 0.05, 0.0));
+  DemSolver solver(s, std::move(p));
+  solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
+  return solver;
+}
+}  // namespace
+
+TEST(DemStability, RestAtAFractionOfThePeakKineticEnergyAndItsRestart) {
+  auto make = [] { return bouncingSphere(1e-3); };
+  const double rest_time = 0.02;
   DemSolver solver = make();
   double peak = 0.0, below_since = -1.0;
   DemState mid;
@@ -320,7 +327,7 @@ TEST(DemStability, RestAtAFractionOfThePeakKineticEnergyAndItsRestart) {
   std::printf("peak kinetic energy %.4g J; below a thousandth of it from t = %.4f s, at rest at t = %.4f s\n", peak,
               below_since, solver.time());
   EXPECT_GT(below_since, 0.2);  // the sphere bounced (peak at the first impact, ~0.1 s) before settling
-  EXPECT_NEAR(solver.time() - below_since, s.rest_time, 2.0 * solver.timeStep());
+  EXPECT_NEAR(solver.time() - below_since, rest_time, 2.0 * solver.timeStep());
   EXPECT_LT(solver.kineticEnergy(), 1e-3 * peak);
   EXPECT_NEAR(mid.peak_kinetic_energy, peak, 1e-12 * peak);
 
@@ -333,27 +340,9 @@ TEST(DemStability, RestAtAFractionOfThePeakKineticEnergyAndItsRestart) {
 // The same rule turned on part way (a set-up's run-out after its settling): the peak is kept while the
 // rule is off, so the run comes to rest at the very step of a run with the rule on from the start.
 TEST(DemStability, RestRuleTurnedOnLaterMeasuresAgainstThePeakSinceTheStart) {
-  DemSettings s;
-  s.normal_law = "linear";
-  s.tangential_law = "linear";
-  s.contact.normal_stiffness = 1e4;
-  s.contact.restitution = 0.5;
-  s.contact.friction = 0.0;
-  s.wall_friction = 0.0;
-  s.rest_kinetic_energy = 1e-300;  // the per-particle rule off
-  s.rest_time = 0.02;
-  auto make = [&](double fraction) {
-    DemSettings t = s;
-    t.rest_peak_kinetic_energy_fraction = fraction;
-    DemParticles p;
-    p.add(SuperQuadric::sphere(0.005), 2500.0, Vec3(0.0, 0.05, 0.0));
-    DemSolver solver(t, std::move(p));
-    solver.addPlane({"floor", Vec3::Zero(), Vec3::UnitY(), true});
-    return solver;
-  };
-  DemSolver throughout = make(1e-3);
+  DemSolver throughout = bouncingSphere(1e-3);
   ASSERT_TRUE(throughout.runUntilRest(2.0, [](const DemSolver&) {}));
-  DemSolver later = make(0.0);
+  DemSolver later = bouncingSphere(0.0);
   while (later.time() < 0.2) later.step();  // past the first impact, the peak, with the rule off
   ASSERT_FALSE(later.atRest());
   later.setRestPeakKineticEnergyFraction(1e-3);
