@@ -88,9 +88,8 @@ class MindlinTangentialLaw final : public TangentialContactLaw {
   return ft;
 }
 
-[[gnu::always_inline]] inline Vec3 LinearTangentialLaw::force(const Vec3& vt, const Vec3& n,
-                                                              const NormalResponse& normal, double,
-                                                              const PairProperties& p, double dt, Vec3& spring) const {
+inline Vec3 LinearTangentialLaw::force(const Vec3& vt, const Vec3& n, const NormalResponse& normal, double,
+                                       const PairProperties& p, double dt, Vec3& spring) const {
   const double kt = ratio_ * normal.stiffness;
   return coulombSpring(kt, 2.0 * zeta_ * std::sqrt(kt * p.effective_mass), p.friction, normal.force, vt, n, dt,
                        spring);
