@@ -37,15 +37,19 @@ struct WallHit {
 // The rotation by angle |w| dt about w: q = (cos x, sin x w / |w|), x = |w| dt / 2. A step turns a grain
 // by far less than a hundredth of a radian, where the series to x^6 are exact to rounding (the next
 // terms are below 1e-18): no sincos per grain and step (3% of a dense bed's step).
-Quat rotationOver(const Vec3& w, double speed, double dt) {
-  const double x = 0.5 * speed * dt;
-  if (x >= 0.01) {
+// The series need x^2 only, so the square root is taken only past them; their divisions are products
+// with the reciprocals (five divisions and a square root a grain bounded the drift's pass by the
+// divider's throughput).
+Quat rotationOver(const Vec3& w, double squared_speed, double dt) {
+  const double x2 = 0.25 * dt * dt * squared_speed;
+  if (x2 >= 1e-4) {
+    const double speed = std::sqrt(squared_speed), x = 0.5 * speed * dt;
     const double s = std::sin(x) / speed;
     return Quat(std::cos(x), s * w.x(), s * w.y(), s * w.z());
   }
-  const double x2 = x * x;
-  const double c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0));
-  const double s = 0.5 * dt * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));  // sin(x) / |w|
+  constexpr double by12 = 1.0 / 12.0, by30 = 1.0 / 30.0, by6 = 1.0 / 6.0, by20 = 1.0 / 20.0, by42 = 1.0 / 42.0;
+  const double c = 1.0 - 0.5 * x2 * (1.0 - by12 * x2 * (1.0 - by30 * x2));
+  const double s = 0.5 * dt * (1.0 - by6 * x2 * (1.0 - by20 * x2 * (1.0 - by42 * x2)));  // sin(x) / |w|
   return Quat(c, s * w.x(), s * w.y(), s * w.z());
 }
 }  // namespace
@@ -260,12 +264,12 @@ void DemSolver::drift() {
     particles_.position[i] += dt_ * particles_.velocity[i];
     domain_.wrap(particles_.position[i]);
     const Vec3 w = particles_.angular_velocity[i];
-    const double speed = w.norm();
+    const double squared_speed = w.squaredNorm();
     const bool sphere = particles_.shape[i].isSphere();
-    if (speed > 0.0) {
+    if (squared_speed > 0.0) {
       // Renormalised where the shape turns with it; a sphere's orientation is only shown (nothing of its
       // motion reads it), and a product of unit quaternions drifts from unit length by rounding alone.
-      const Quat q = rotationOver(w, speed, dt_) * particles_.orientation[i];
+      const Quat q = rotationOver(w, squared_speed, dt_) * particles_.orientation[i];
       particles_.orientation[i] = sphere ? q : q.normalized();
     }
     // The angular velocity follows the new orientation where the inertia turned with it (not a sphere's).
