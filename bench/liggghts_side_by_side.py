@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Our DEM and LIGGGHTS (Debian package `liggghts`, 3.8) on the same bed of spheres, side by side.
 
-    bench/liggghts_side_by_side.py [OUT] [--steps N] [--repeat R] [--build DIR]
+    bench/liggghts_side_by_side.py [OUT] [--steps N] [--repeat R] [--build DIR] [--concurrent]
     bench/liggghts_side_by_side.py [OUT] --shapes ellipsoids,superquadrics --liggghts-superquadric EXE [--steps N]
 
 Writes the LIGGGHTS input from the same values as `bench_dem_bed` (size, density, Young's modulus,
@@ -10,6 +10,9 @@ and on 2 (our 2 OpenMP threads against LIGGGHTS on 2 MPI ranks), each case alone
 OUT/liggghts_side_by_side.json (default OUT: bench/results) with, per case and core count,
 ours_wall_s, liggghts_wall_s, ratio (ours / LIGGGHTS), particles, steps, contacts_per_particle and the
 bed's centre-of-mass and top heights of each (the physical cross-check), and the machine.
+--concurrent: the 1-core cases run both codes at the same time, one on each CPU (taskset), the CPUs
+swapped between repeats, so that the host's drift (several per cent within a minute here) falls on both
+alike; the 2-core cases still run one code at a time. Rows say `concurrent` and each code's CPU.
 Two regimes: `dense` (simple-cubic pitch 0.995 d, every grain in contact) and `loose` (pitch 1.02 d: a
 column collapsing onto the floor, few contacts). Both codes use Hertz with Mindlin's tangential spring,
 dt 1e-5 s, a floor and two side walls, periodic in z. Never part of CI.
@@ -24,6 +27,7 @@ import json
 import os
 import re
 import shutil
+import concurrent.futures
 import subprocess
 import sys
 import tempfile
@@ -117,8 +121,12 @@ def liggghts_version():
     return subprocess.run(["dpkg-query", "-W", "-f=${Version}", "liggghts"], capture_output=True, text=True).stdout
 
 
-def run_ours(build, pitch, steps, threads, bed=BED):
-    args = [str(build / "bin" / "bench_dem_bed"), "--pitch", str(pitch), "--steps", str(steps)]
+def pinned(cmd, cpu):
+    return cmd if cpu is None else ["taskset", "-c", str(cpu)] + cmd
+
+
+def run_ours(build, pitch, steps, threads, bed=BED, cpu=None):
+    args = pinned([str(build / "bin" / "bench_dem_bed"), "--pitch", str(pitch), "--steps", str(steps)], cpu)
     for k, v in bed.items():
         args += ["--" + k, repr(v)]
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_PROC_BIND="true")
@@ -126,7 +134,7 @@ def run_ours(build, pitch, steps, threads, bed=BED):
     return json.loads(out.strip().splitlines()[-1])
 
 
-def run_liggghts(work, pitch, steps, ranks, bed=BED, exe="liggghts"):
+def run_liggghts(work, pitch, steps, ranks, bed=BED, exe="liggghts", cpu=None):
     work.mkdir(parents=True, exist_ok=True)
     if bed.get("blockiness") is None:
         a = pitch * bed["diameter"]
@@ -141,7 +149,7 @@ def run_liggghts(work, pitch, steps, ranks, bed=BED, exe="liggghts"):
         text = liggghts_input(SUPERQUADRIC, values)
         (work / "quaternions.in").write_text(quaternion_lines(bed["nx"] * bed["ny"] * bed["nz"], bed["tilt"]))
     (work / "in.bed").write_text(text)
-    cmd = [exe, "-in", "in.bed", "-log", "log.liggghts"]
+    cmd = pinned([exe, "-in", "in.bed", "-log", "log.liggghts"], cpu)
     if ranks > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
     env = dict(os.environ, OMP_NUM_THREADS="1")
@@ -159,7 +167,7 @@ def run_liggghts(work, pitch, steps, ranks, bed=BED, exe="liggghts"):
 def main():
     o = benchinfo.options("liggghts_side_by_side.py", None, ["bench_dem_bed"],
                           {"--steps": (int, None), "--repeat": (int, 1), "--shapes": (str, "spheres"),
-                           "--liggghts-superquadric": (str, None)})
+                           "--liggghts-superquadric": (str, None), "--concurrent": (None, False)})
     out_dir, repeat, build = o["out"], o["repeat"], o["build"]
     shapes = [x for x in o["shapes"].replace(",", " ").split() if x]
     unknown = [x for x in shapes if x not in SHAPES]
@@ -183,9 +191,22 @@ def main():
     for run, shape, case, pitch, cores in [(r, sh, c, p, k) for r in range(repeat) for sh in shapes
                                            for c, p in cases.items() for k in (1, 2)]:
         bed = dict(BED, **SHAPES[shape])
-        ours = run_ours(build, pitch, steps, cores, bed)
-        lig = run_liggghts(work / f"{shape}_{case}_{cores}", pitch, steps, cores, bed, exe)
-        row = {"run": run, "shape": shape, "case": case, "pitch_over_diameter": pitch, "cores": cores, "ours_threads": cores,
+        together = o["concurrent"] and cores == 1
+        if together:
+            # One core each at the same time, the CPUs swapped from one repeat to the next: the host's
+            # speed drifts by several per cent within a minute here, and both codes then see the same.
+            ours_cpu, lig_cpu = (0, 1) if run % 2 == 0 else (1, 0)
+            with concurrent.futures.ThreadPoolExecutor(2) as pool:
+                f_ours = pool.submit(run_ours, build, pitch, steps, cores, bed, ours_cpu)
+                f_lig = pool.submit(run_liggghts, work / f"{shape}_{case}_{cores}", pitch, steps, cores, bed, exe,
+                                    lig_cpu)
+                ours, lig = f_ours.result(), f_lig.result()
+        else:
+            ours_cpu = lig_cpu = None
+            ours = run_ours(build, pitch, steps, cores, bed)
+            lig = run_liggghts(work / f"{shape}_{case}_{cores}", pitch, steps, cores, bed, exe)
+        row = {"run": run, "shape": shape, "case": case, "pitch_over_diameter": pitch, "cores": cores,
+               "concurrent": together, "ours_cpu": ours_cpu, "liggghts_cpu": lig_cpu, "ours_threads": cores,
                "liggghts_ranks": cores, "particles": ours["particles"], "steps": steps,
                "ours_wall_s": ours["wall_s"], "liggghts_wall_s": lig["wall_s"],
                "ratio": ours["wall_s"] / lig["wall_s"],
@@ -211,7 +232,7 @@ def main():
         ranges[key] = (min(lo, row["ratio"]), max(hi, row["ratio"]))
     name = "liggghts_side_by_side" if round_only else "liggghts_side_by_side_superquadric"
     doc = {"bench": name, "bed": BED, "shapes": {k: SHAPES[k] for k in shapes}, "cases": cases, "steps": steps,
-           "repeat": repeat,
+           "repeat": repeat, "concurrent_one_core": o["concurrent"],
            **({"liggghts_package": liggghts_version()} if round_only else
               {"liggghts_build": f"LIGGGHTS-PUBLIC with super-quadrics (bench/build_liggghts_superquadric.sh), {exe}"}), "ratio_range": {k: {"min": lo, "max": hi} for k, (lo, hi) in ranges.items()},
            "results": results}
