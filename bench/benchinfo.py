@@ -91,6 +91,11 @@ def write_result(name, payload, out=None):
     return path
 
 
+def pinned(cmd, cpus):
+    """`cmd` run on the CPUs `cpus` (taskset's list: "0", "0,1", or an int), or as it is where None."""
+    return list(cmd) if cpus is None else ["taskset", "-c", str(cpus)] + list(cmd)
+
+
 def run_command(exe, scene, out, sets):
     """The command line of `landslide run SCENE --out OUT --force --quiet --set KEY=VALUE ...`."""
     cmd = [str(exe), "run", str(scene), "--out", str(out), "--force", "--quiet"]

@@ -23,11 +23,11 @@ N(0, 0.03), the same law for the orientations in both codes but not the same dra
 LIGGGHTS-PUBLIC built with its super-quadrics (bench/build_liggghts_superquadric.sh: EXE), its
 `surface superquadric` contact and `nve/superquadric` integrator; OUT/liggghts_side_by_side_superquadric.json.
 """
+import concurrent.futures
 import json
 import os
 import re
 import shutil
-import concurrent.futures
 import subprocess
 import sys
 import tempfile
@@ -121,12 +121,8 @@ def liggghts_version():
     return subprocess.run(["dpkg-query", "-W", "-f=${Version}", "liggghts"], capture_output=True, text=True).stdout
 
 
-def pinned(cmd, cpu):
-    return cmd if cpu is None else ["taskset", "-c", str(cpu)] + cmd
-
-
 def run_ours(build, pitch, steps, threads, bed=BED, cpu=None):
-    args = pinned([str(build / "bin" / "bench_dem_bed"), "--pitch", str(pitch), "--steps", str(steps)], cpu)
+    args = benchinfo.pinned([str(build / "bin" / "bench_dem_bed"), "--pitch", str(pitch), "--steps", str(steps)], cpu)
     for k, v in bed.items():
         args += ["--" + k, repr(v)]
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_PROC_BIND="true")
@@ -149,7 +145,7 @@ def run_liggghts(work, pitch, steps, ranks, bed=BED, exe="liggghts", cpu=None):
         text = liggghts_input(SUPERQUADRIC, values)
         (work / "quaternions.in").write_text(quaternion_lines(bed["nx"] * bed["ny"] * bed["nz"], bed["tilt"]))
     (work / "in.bed").write_text(text)
-    cmd = pinned([exe, "-in", "in.bed", "-log", "log.liggghts"], cpu)
+    cmd = benchinfo.pinned([exe, "-in", "in.bed", "-log", "log.liggghts"], cpu)
     if ranks > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
     env = dict(os.environ, OMP_NUM_THREADS="1")

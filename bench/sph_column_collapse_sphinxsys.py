@@ -96,8 +96,8 @@ def run_ours(build, cores, work, runs, label, cpus=None, stop=None):
     """One run of ours on `cores` threads pinned to `cpus` (default the first `cores` CPUs). With `stop`
     (a function), the run is killed and None returned once stop() holds before it ends."""
     out = work / f"{label}_{cores}"
-    cmd = ["taskset", "-c", cpus or cpu_list(cores)] + benchinfo.run_command(build / "bin" / "landslide", SCENE, out, SETS) + \
-        ["--threads", str(cores)]
+    cmd = benchinfo.pinned(benchinfo.run_command(build / "bin" / "landslide", SCENE, out, SETS) + ["--threads", str(cores)],
+                           cpus or cpu_list(cores))
     t0 = time.perf_counter()
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_NUM_THREADS=str(cores)))
     while proc.poll() is None:
@@ -133,7 +133,7 @@ def start_sphinxsys(exe, cores, work, cpus=None):
     if (exe.parent / "input").is_dir():
         shutil.copytree(exe.parent / "input", run_dir / "input")
     log = open(run_dir / "stdout.txt", "w")
-    proc = subprocess.Popen(["taskset", "-c", cpus or cpu_list(cores), str(exe)], cwd=run_dir, stdout=log,
+    proc = subprocess.Popen(benchinfo.pinned([str(exe)], cpus or cpu_list(cores)), cwd=run_dir, stdout=log,
                             stderr=subprocess.STDOUT, text=True)
     return {"proc": proc, "dir": run_dir, "log": log, "t0": time.perf_counter(), "cores": cores, "cpus": cpus or cpu_list(cores)}
 
