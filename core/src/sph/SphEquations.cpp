@@ -114,6 +114,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     q[kVol] = p.mass[b] / rho;
     Eigen::Map<MatD> scaled(q + kS);
     scaled = p.stress[b].template topLeftCorner<D, D>() / (rho * rho);
+    if constexpr (D == 3) scaled *= p.mass[b];  // 3D sums m_b S_b grad W (see the pair loop)
     if (use_art_stress) has_r_[b] = !p.artificial_stress[b].isZero(0.0);
   });
 
@@ -133,13 +134,14 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   // What a soil row keeps: the sums of eq. 2, and in 3D the correction matrix and its in-support pairs
   // packed at the front of the row (neighbour and kernel gradient) for computeStrainRates, which then
   // visits only those. Plane strain's strain rates read the pair weights instead (strainRatesOf).
+  // In 3D also what the row's own S_a = sigma_a / rho_a^2 and R_a multiply (sa_weight, ra_weight).
   struct RowSums {
-    VecD acc, push, wall_normal;
+    VecD acc, push, wall_normal, sa_weight, ra_weight;
     MatD Bd;
     std::size_t packed;
   };
   auto startRow = [](std::size_t first_slot) {
-    return RowSums{VecD::Zero(), VecD::Zero(), VecD::Zero(), MatD::Zero(), first_slot};
+    return RowSums{VecD::Zero(), VecD::Zero(), VecD::Zero(), VecD::Zero(), VecD::Zero(), MatD::Zero(), first_slot};
   };
   // The outputs' data pointers and the flags are captured by value, after the resizes: captured by
   // reference (through the closure and this), they were loaded again for every pair, since the stores
@@ -172,13 +174,18 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     s.acc += force;
   };
   auto finishRow = [=, &p](std::size_t a, const RowSums& s) {
+    VecD acc = s.acc;
     if constexpr (!kHalf) {
       end_out[a] = s.packed;
       Eigen::Map<MatD> correction(correction_out + a * D * D);
       correction = s.Bd;
+      // The row's own terms of eq. 2, taken out of its sum: S_a sum_b m_b grad W, R_a sum_b f^n m_b grad W.
+      const double rho = p.density[a];
+      acc += (p.stress[a] / (rho * rho)) * s.sa_weight;
+      if (use_art_stress) acc += p.artificial_stress[a] * s.ra_weight;
     }
     p.acceleration[a].setZero();
-    p.acceleration[a].template head<D>() = s.acc;
+    p.acceleration[a].template head<D>() = acc;
     if constexpr (FrictionWalls) {
       p.wall_push[a].setZero();
       p.wall_push[a].template head<D>() = s.push;
@@ -285,62 +292,66 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
       }
       const VecD g = w * r;
       const double rho_b = qb[kRho];
-      // The artificial stress's weight f^n (most soil is in compression: none then), from its table. In
-      // 3D before T exists (when it was libm's pow, so that T was not live across the call; plane strain
-      // measured 1-3% slower so, and takes it where T needs it).
-      const bool art = use_art_stress && (has_r_a || has_r_[b]);
-      auto artFactor = [&] { return art_factor_(d); };
-      double art_factor = 0.0;
-      if constexpr (!kHalf) art_factor = art ? artFactor() : 0.0;
-      // T (eq. 2). In 3D held as its three columns, each a vector of its own: as one 3x3 matrix GCC kept
-      // T on the stack and read it back in packets that straddled its own stores (nine doubles: a
-      // store-forwarding stall, 14% of the 3D pass's samples in perf); Eigen's product also summed its
-      // last row as a + (b + c), the columns sum (a + b) + c like the other rows. Plane strain keeps one
-      // 2x2 matrix (two aligned packets, no stall; the columns there measured 1% slower).
-      const Eigen::Map<const MatD> sb(qb + kS);
-      std::conditional_t<kHalf, MatD, std::array<VecD, D>> T;
-      if constexpr (kHalf) T = sa + sb;
-      else for (int j = 0; j < D; ++j) T[j] = sa.col(j) + sb.col(j);
       const double vr = (va - Eigen::Map<const VecD>(qb + kV)).dot(r);
-      if (vr < 0.0) {  // Monaghan (1992) viscosity, approaching pairs only
-        // mu = h vr / (r^2 + 0.01 h^2), Pi = (-alpha c mu + beta mu^2) / rho_ab over one division.
+      // Monaghan (1992) viscosity, approaching pairs only: mu = h vr / (r^2 + 0.01 h^2),
+      // Pi = (-alpha c mu + beta mu^2) / rho_ab over one division.
+      auto viscosity = [&] {
         const double x = hh * vr, q = d2 + eta2;
-        const double Pi = x * (beta * x - alpha_c * q) / (q * q * (0.5 * (rho_a + rho_b)));
-        // Whole packets (the off-diagonal terms minus an exact zero), not a scalar store into T that its
-        // packet loads then wait on: the same values.
-        if constexpr (kHalf) T -= Pi * MatD::Identity();
-        else for (int j = 0; j < D; ++j) T[j] -= Pi * VecD::Unit(j);
+        return x * (beta * x - alpha_c * q) / (q * q * (0.5 * (rho_a + rho_b)));
+      };
+      const bool art = use_art_stress && (has_r_a || has_r_[b]);
+      if constexpr (!kHalf) {
+        // 3D: eq. 2's sum_b m_b (S_a + S_b + Pi I + f^n (R_a + R_b)) grad W with the row's own S_a and R_a
+        // taken out of it (they multiply sum_b m_b grad W and sum_b f^n m_b grad W, finishRow): a pair
+        // then costs m_b S_b grad W, with m_b S_b packed once a particle, instead of building the pair's
+        // tensor T and its product. The same sum, rounded in another order.
+        const VecD mg = qb[kM] * g;
+        const Eigen::Map<const MatD> msb(qb + kS);  // m_b S_b
+        VecD fb = msb.col(0) * g[0];
+        for (int j = 1; j < D; ++j) fb += msb.col(j) * g[j];
+        if (vr < 0.0) fb -= viscosity() * mg;
+        VecD ra_part = VecD::Zero();
+        if (art) {
+          const double f = art_factor_(d);
+          if (has_r_[b]) fb += f * (p.artificial_stress[b] * mg);
+          ra_part = f * mg;
+        }
+        packPair(sums, static_cast<int>(b), qb, r, g);
+        if constexpr (FrictionWalls) {
+          if (b >= soil && p.kind[b] == ParticleKind::FrictionWall) {
+            // A friction wall takes only the normal part of the pair's whole force.
+            VecD whole = fb + (p.stress[a] / (rho_a * rho_a)) * mg;
+            if (has_r_a) whole += p.artificial_stress[a] * ra_part;
+            addForce(sums, static_cast<int>(b), whole);
+            continue;
+          }
+        }
+        sums.acc += fb;
+        sums.sa_weight += mg;
+        sums.ra_weight += ra_part;
+        continue;
       }
+      // Plane strain: the pair's T (eq. 2), once for both ends. The artificial stress's weight f^n
+      // (most soil is in compression: none then) from its table, where T needs it.
+      const Eigen::Map<const MatD> sb(qb + kS);
+      MatD T = sa + sb;
+      // Whole packets (the off-diagonal terms minus an exact zero), not a scalar store into T that its
+      // packet loads then wait on: the same values.
+      if (vr < 0.0) T -= viscosity() * MatD::Identity();
       if (art) {
-        if constexpr (kHalf) art_factor = artFactor();
+        const double art_factor = art_factor_(d);
         const auto ra = p.artificial_stress[a].template topLeftCorner<D, D>();
         const auto rb = p.artificial_stress[b].template topLeftCorner<D, D>();
-        if constexpr (kHalf) T += art_factor * (ra + rb);
-        else for (int j = 0; j < D; ++j) T[j] += art_factor * (ra.col(j) + rb.col(j));
+        T += art_factor * (ra + rb);
       }
-      // m T v.
-      auto times = [&T](double m, const VecD& v) -> VecD {
-        if constexpr (D == 2) {  // kHalf
-          return m * T * v;
-        } else {
-          VecD out = (m * T[0]) * v[0];
-          for (int j = 1; j < D; ++j) out += (m * T[j]) * v[j];
-          return out;
-        }
-      };
-      if constexpr (kHalf) {
-        weight[slot] = w;
-        Eigen::Map<VecD> force_a(force + slot * D);
-        force_a = times(qb[kM], g);
-        if (b_soil) {
-          const VecD g_b = -g;  // grad_b W_ba
-          weight[mirror] = w;
-          Eigen::Map<VecD> force_b(force + mirror * D);
-          force_b = times(m_a, g_b);
-        }
-      } else {
-        packPair(sums, static_cast<int>(b), qb, r, g);
-        addForce(sums, static_cast<int>(b), times(qb[kM], g));
+      weight[slot] = w;
+      Eigen::Map<VecD> force_a(force + slot * D);
+      force_a = qb[kM] * T * g;  // m T grad W
+      if (b_soil) {
+        const VecD g_b = -g;  // grad_b W_ba
+        weight[mirror] = w;
+        Eigen::Map<VecD> force_b(force + mirror * D);
+        force_b = m_a * T * g_b;
       }
     }
     if constexpr (!kHalf) finishRow(a, sums);
