@@ -5,12 +5,16 @@ contact.rolling_friction 0, for spheres and super-quadrics of growing elongation
 and blockiness n, each over --seeds, their mean angle and solid fraction.
 
     bench/repose_shape.py [OUT] [--seeds 1 2] [--shapes NAME ...] [--runs DIR] [--set KEY=VALUE ...]
+        [--merge EARLIER.json]
 
 Runs are kept in --runs (default /tmp/landslide-repose-shape) and reused, so it resumes. Writes
-OUT/repose_shape.json (default bench/results). Two single-thread runs at a time; spheres take about a
+OUT/repose_shape.json (default bench/results). --merge adds an earlier result's heaps of the same shapes,
+heap and --set (those of seeds not run here), so that more seeds extend a stored result without
+running its heaps again. Two single-thread runs at a time; spheres take about a
 minute a heap, the blockiest super-quadrics several.
 """
 import argparse
+import json
 import pathlib
 import statistics
 import sys
@@ -61,12 +65,25 @@ def main():
     ap.add_argument("--shapes", nargs="+", default=list(SHAPES), choices=list(SHAPES))
     ap.add_argument("--runs", default="/tmp/landslide-repose-shape")
     ap.add_argument("--set", dest="sets", action="append", default=[])
+    ap.add_argument("--merge", help="an earlier repose_shape.json whose heaps to add")
     a = ap.parse_args()
     runs = pathlib.Path(a.runs)
     jobs = [(name, seed) for name in a.shapes for seed in a.seeds]
     # Two single-thread runs side by side: the machine's two cores, no timing compared.
     with ThreadPoolExecutor(max_workers=2) as pool:
         results = list(pool.map(lambda j: run(runs, j[0], j[1], a.sets), jobs))
+    if a.merge:
+        earlier = json.loads(pathlib.Path(a.merge).read_text())
+        if earlier["heap"] != HEAP or earlier["sets"] != a.sets:
+            sys.exit(f"--merge {a.merge}: its heap {earlier['heap']} and --set {earlier['sets']} are not these "
+                     f"({HEAP}, {a.sets})")
+        for shape in earlier["shapes"]:
+            if shape["shape"] not in a.shapes:
+                continue
+            for r in shape["runs"]:
+                if r["seed"] not in a.seeds:
+                    results.append(dict(r, merged_from=earlier["machine"].get("commit")))
+        results.sort(key=lambda r: (r["shape"], r["seed"]))
     rows = []
     print(f"{'shape':20s} {'b/a':>4s} {'c/a':>4s} {'n':>3s} {'grains':>6s} {'angles (deg)':>16s} {'mean':>6s} {'solid':>6s}")
     for name in a.shapes:
