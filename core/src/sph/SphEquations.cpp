@@ -213,7 +213,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     const double* qa = &pack_[a * kStride];
     const Eigen::Map<const VecD> va(qa + kV);
     const double rho_a = qa[kRho], m_a = qa[kM];
-    const Eigen::Map<const MatD> sa(qa + kS);
+    const Eigen::Map<const MatD> sa(qa + kS);  // plane strain's S_a (3D packs m_a S_a there, unused by its own row)
     const bool has_r_a = use_art_stress && has_r_[a];
     // The constants and outputs as the body's own locals and restrict pointers: captured by reference,
     // and with the stores through pair_weight_ and pair_force free to alias them, the kernel's constants
