@@ -134,7 +134,7 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
   // What a soil row keeps: the sums of eq. 2, and in 3D the correction matrix and its in-support pairs
   // packed at the front of the row (neighbour and kernel gradient) for computeStrainRates, which then
   // visits only those. Plane strain's strain rates read the pair weights instead (strainRatesOf).
-  // In 3D also what the row's own S_a = sigma_a / rho_a^2 and R_a multiply (sa_weight, ra_weight).
+  // In 3D also what the row's own S_a and R_a multiply (sa_weight, ra_weight; applied at the row's end).
   struct RowSums {
     VecD acc, push, wall_normal, sa_weight, ra_weight;
     MatD Bd;
@@ -174,18 +174,13 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     s.acc += force;
   };
   auto finishRow = [=, &p](std::size_t a, const RowSums& s) {
-    VecD acc = s.acc;
     if constexpr (!kHalf) {
       end_out[a] = s.packed;
       Eigen::Map<MatD> correction(correction_out + a * D * D);
       correction = s.Bd;
-      // The row's own terms of eq. 2, taken out of its sum: S_a sum_b m_b grad W, R_a sum_b f^n m_b grad W.
-      const double rho = p.density[a];
-      acc += (p.stress[a] / (rho * rho)) * s.sa_weight;
-      if (use_art_stress) acc += p.artificial_stress[a] * s.ra_weight;
     }
     p.acceleration[a].setZero();
-    p.acceleration[a].template head<D>() = acc;
+    p.acceleration[a].template head<D>() = s.acc;
     if constexpr (FrictionWalls) {
       p.wall_push[a].setZero();
       p.wall_push[a].template head<D>() = s.push;
@@ -215,6 +210,8 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
     const double rho_a = qa[kRho], m_a = qa[kM];
     const Eigen::Map<const MatD> sa(qa + kS);  // plane strain's S_a (3D packs m_a S_a there, unused by its own row)
     const bool has_r_a = use_art_stress && has_r_[a];
+    // 3D: the row's own S_a = sigma_a / rho_a^2, which its record does not hold (m_a S_a there).
+    const Mat3 own_s = kHalf ? Mat3() : Mat3(p.stress[a] / (rho_a * rho_a));
     // The constants and outputs as the body's own locals and restrict pointers: captured by reference,
     // and with the stores through pair_weight_ and pair_force free to alias them, the kernel's constants
     // were loaded again once a pair.
@@ -310,17 +307,17 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
         VecD fb = msb.col(0) * g[0];
         for (int j = 1; j < D; ++j) fb += msb.col(j) * g[j];
         if (vr < 0.0) fb -= viscosity() * mg;
-        VecD ra_part = VecD::Zero();
+        VecD ra_part = VecD::Zero();  // what R_a multiplies (R_a is zero unless has_r_a)
         if (art) {
           const double f = art_factor_(d);
           if (has_r_[b]) fb += f * (p.artificial_stress[b] * mg);
-          ra_part = f * mg;
+          if (has_r_a) ra_part = f * mg;
         }
         packPair(sums, static_cast<int>(b), qb, r, g);
         if constexpr (FrictionWalls) {
           if (b >= soil && p.kind[b] == ParticleKind::FrictionWall) {
             // A friction wall takes only the normal part of the pair's whole force.
-            VecD whole = fb + (p.stress[a] / (rho_a * rho_a)) * mg;
+            VecD whole = fb + own_s * mg;
             if (has_r_a) whole += p.artificial_stress[a] * ra_part;
             addForce(sums, static_cast<int>(b), whole);
             continue;
@@ -354,7 +351,12 @@ void SphEquations::forcesOf(const K& kernel, ParticleSet& p, const NeighbourList
         force_b = m_a * T * g_b;
       }
     }
-    if constexpr (!kHalf) finishRow(a, sums);
+    if constexpr (!kHalf) {
+      // The row's own terms of eq. 2, taken out of its sum: S_a sum_b m_b grad W, R_a sum_b f^n m_b grad W.
+      sums.acc += own_s * sums.sa_weight;
+      if (has_r_a) sums.acc += p.artificial_stress[a] * sums.ra_weight;
+      finishRow(a, sums);
+    }
   });
   if constexpr (kHalf) row_sum_cuts_.parallelFor(0, soil, [&](std::size_t a) {
     const double* const weight = pair_weight_.data();
