@@ -42,6 +42,7 @@ struct SearchOptions {
 struct AnalyzeOptions {
   std::string run;
   std::string out;  // default RUN/analysis
+  std::optional<double> front_thickness;  // DEM runs: the thinnest deposit counted in the front (m)
   bool force = false;
 };
 

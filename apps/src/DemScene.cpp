@@ -8,6 +8,8 @@
 
 namespace landslide::app {
 
+bool reachesEndWall(double front, const DemSetupSettings& ds) { return front >= ds.floor_length - ds.particles.diameter; }
+
 bool isDemScene(const Scene& scene) { return std::get<std::string>(scene.value("solver")) == "dem"; }
 
 namespace {

@@ -39,6 +39,9 @@ Vec3 inclineNormal(const DemSetupSettings& ds);
 Vec3 inclineDownhill(const DemSetupSettings& ds);
 
 bool isDemScene(const Scene& scene);
+// A deposit front (or heap) within a mean diameter of the end wall was stopped by it: its run-out is
+// only a lower bound.
+bool reachesEndWall(double front, const DemSetupSettings& ds);
 // The contact.* keys (laws, modulus, restitution, friction, rolling) into DEM settings: a DEM scene's
 // and the landslide's grains read them alike.
 void applyContactKeys(const Scene& scene, dem::DemSettings& settings);

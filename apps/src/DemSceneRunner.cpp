@@ -88,7 +88,8 @@ class DemRecorder {
   void snapshot(const DemSolver& s) {
     char name[32];
     std::snprintf(name, sizeof name, "%06zu.vtu", count_);
-    writeDemParticlesVtu(s.particles(), dir_ / "dem" / name, s.time(), encoding_);
+    writeDemParticlesVtu(s.particles(), dir_ / "dem" / name, s.time(), encoding_, ds_.slice_thickness,
+                         ds_.particles.diameter);
     pvd_.add(s.time(), std::string("dem/") + name);
     if (ds_.write_shapes) {
       writeDemShapesVtu(s.particles(), dir_ / "dem_shapes" / name, s.time(), encoding_);
@@ -141,9 +142,6 @@ void clearPreviousDemRun(const fs::path& dir) {
   fs::remove_all(dir / "dem", ec);
   fs::remove_all(dir / "dem_shapes", ec);
 }
-
-// A deposit front within a mean diameter of the end wall was stopped by it.
-bool reachesEndWall(double front, const DemSetupSettings& ds) { return front >= ds.floor_length - ds.particles.diameter; }
 
 // The repose set-up's heap (core/coupling's measureHeap) as summary.json reports it.
 nlohmann::json reposeMeasure(const DemParticles& p, const DemSetupSettings& ds) {

@@ -18,18 +18,19 @@
 namespace landslide::app {
 
 namespace {
-void addTime(vtkUnstructuredGrid* grid, double t) {
+void addField(vtkUnstructuredGrid* grid, const char* name, double v) {
   vtkNew<vtkDoubleArray> f;
-  f->SetName("time_s");
+  f->SetName(name);
   f->SetNumberOfTuples(1);
-  f->SetValue(0, t);
+  f->SetValue(0, v);
   grid->GetFieldData()->AddArray(f);
 }
+void addTime(vtkUnstructuredGrid* grid, double t) { addField(grid, "time_s", t); }
 
 }  // namespace
 
 void writeDemParticlesVtu(const dem::DemParticles& p, const std::filesystem::path& path, double time_s,
-                          VtuEncoding encoding) {
+                          VtuEncoding encoding, double slice_thickness, double grain_size) {
   const vtkIdType n = static_cast<vtkIdType>(p.size());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -82,6 +83,8 @@ void writeDemParticlesVtu(const dem::DemParticles& p, const std::filesystem::pat
   pd->SetActiveTensors("shape_tensor");
   pd->SetActiveScalars("equivalent_diameter");
   addTime(grid, time_s);
+  if (slice_thickness > 0) addField(grid, "slice_thickness_m", slice_thickness);
+  if (grain_size > 0) addField(grid, "grain_size_m", grain_size);
   writeGridFile(grid, path, encoding);
 }
 

@@ -11,8 +11,10 @@
 
 namespace landslide::app {
 
+// slice_thickness and grain_size (m), where given, go into the field data as "slice_thickness_m" and
+// "grain_size_m", what the deposit-front filter needs to re-measure the front in ParaView.
 void writeDemParticlesVtu(const dem::DemParticles& p, const std::filesystem::path& path, double time_s,
-                          VtuEncoding encoding);
+                          VtuEncoding encoding, double slice_thickness = 0.0, double grain_size = 0.0);
 // `resolution` parametric steps in latitude (twice as many in longitude) per particle.
 void writeDemShapesVtu(const dem::DemParticles& p, const std::filesystem::path& path, double time_s,
                        VtuEncoding encoding, int resolution = 8);

@@ -19,6 +19,9 @@
 
 #include "AtomicFile.hpp"
 #include "VtuWriter.hpp"
+#include "DemScene.hpp"
+#include "Scene.hpp"
+#include "vtkLandslideDepositFront.h"
 #include "vtkLandslideDepositGeometry.h"
 #include "vtkLandslidePlasticStrainField.h"
 #include "vtkLandslideRunout.h"
@@ -35,8 +38,8 @@ struct Snapshot {
   fs::path file;
 };
 
-std::vector<Snapshot> readCollection(const fs::path& run) {
-  const fs::path pvd = run / "sph.pvd";
+std::vector<Snapshot> readCollection(const fs::path& run, const char* collection = "sph.pvd") {
+  const fs::path pvd = run / collection;
   std::ifstream in(pvd);
   if (!in) throw std::runtime_error(pvd.string() + ": no such file (is " + run.string() + " a landslide run?)");
   std::stringstream text;
@@ -151,6 +154,55 @@ nlohmann::json analyzeRun(const fs::path& run, const fs::path& out) {
         {"com_travel_m", number(field(deposit->GetOutput(), "com_travel_m"))}}},
       {"plane_strain_note", "volumes and areas are per metre of width when dimension is 2"},
   };
+  writeFileAtomically(out / "analysis.json", a.dump(2) + "\n");
+  return a;
+}
+
+nlohmann::json analyzeDemRun(const fs::path& run, const fs::path& out, std::optional<double> front_thickness) {
+  const std::vector<Snapshot> snaps = readCollection(run, "dem.pvd");
+  const fs::path scene_file = run / "scene.yaml";
+  const Scene scene = Scene::load(scene_file.string(), {});
+  const DemSetupSettings ds = demSetupSettingsFrom(scene, scene_file);
+  const bool column = ds.setup == "column_collapse";
+  const double L0 = ds.column_width;
+  const double thickness = front_thickness.value_or(ds.front_thickness);
+  // The solver's own rule (coupling::depositFront through the filter), with the run's grain size and
+  // slice, so that the run's front_thickness reproduces its summary.json.
+  auto measure = [&](vtkUnstructuredGrid* g) {
+    vtkNew<vtkLandslideDepositFront> f;
+    f->SetInputData(g);
+    f->SetGrainSize(ds.particles.diameter);
+    f->SetSliceThickness(ds.slice_thickness);
+    f->SetMinThickness(thickness);
+    if (column) f->SetInitialLength(L0);
+    f->Update();
+    return vtkSmartPointer<vtkTable>(f->GetOutput());
+  };
+  fs::create_directories(out);
+  nlohmann::json front = nlohmann::json::array();
+  vtkSmartPointer<vtkTable> last;
+  for (const Snapshot& s : snaps) {
+    last = measure(readSnapshot(s.file));
+    nlohmann::json row = {{"time_s", s.time}, {"front_x_m", number(field(last, "front_x_m"))}};
+    if (column) row["normalised"] = number(field(last, "normalised_runout"));
+    front.push_back(row);
+  }
+  const double fx = field(last, "front_x_m");
+  nlohmann::json a = {{"source", snaps.back().file.string()},
+                      {"time_s", snaps.back().time},
+                      {"setup", ds.setup},
+                      {"front_over_time", front},
+                      {"deposit",
+                       {{"final_height_m", number(field(last, "final_height_m"))},
+                        {"detached_particles", static_cast<std::size_t>(field(last, "detached_particles"))}}}};
+  nlohmann::json runout = {{"final_length_m", number(fx)}, {"front_thickness_m", field(last, "front_thickness_m")}};
+  if (column) {
+    runout["initial_length_m"] = L0;
+    runout["normalised"] = number(field(last, "normalised_runout"));
+    runout["reached_end_wall"] = std::isfinite(fx) && reachesEndWall(fx, ds);
+    runout["floor_length_m"] = ds.floor_length;
+  }
+  a["runout"] = runout;
   writeFileAtomically(out / "analysis.json", a.dump(2) + "\n");
   return a;
 }

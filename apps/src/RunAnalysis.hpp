@@ -2,6 +2,7 @@
 // The Landslide filters run headless on a finished run: the SPH->DEM coupling step (slip surface and
 // mobilised mass) and the post-processing users cite (plastic strain grid, deposit, run-out).
 #include <filesystem>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 namespace landslide::app {
@@ -10,5 +11,12 @@ namespace landslide::app {
 // OUT/slip_surface.vtp, OUT/mobilised_mass.vtp, OUT/plastic_strain.vti, OUT/deposit.vtp and
 // OUT/analysis.json. Returns the analysis; throws std::runtime_error when RUN holds no readable run.
 nlohmann::json analyzeRun(const std::filesystem::path& run, const std::filesystem::path& out);
+
+// A DEM run (RUN/dem.pvd and its resolved RUN/scene.yaml): the deposit front of every snapshot by the
+// solver's rule (vtkLandslideDepositFront over coupling::depositFront), the thinnest deposit counted
+// `front_thickness` (m; default the run's runout.front_thickness), and for a column collapse the
+// normalised run-out as summary.json reports it. Writes OUT/analysis.json.
+nlohmann::json analyzeDemRun(const std::filesystem::path& run, const std::filesystem::path& out,
+                             std::optional<double> front_thickness);
 
 }  // namespace landslide::app

@@ -72,10 +72,13 @@ int main(int argc, char** argv) {
   cal_cmd->add_flag("--force", cal.force, "Overwrite an earlier calibration in --out");
 
   AnalyzeOptions an;
-  auto* an_cmd = app.add_subcommand("analyze", "Run the Landslide filters on a finished run (slip surface, "
-                                               "plastic strain grid, deposit, run-out)");
+  auto* an_cmd = app.add_subcommand("analyze", "Run the Landslide filters on a finished run (SPH: slip surface, "
+                                               "plastic strain grid, deposit, run-out; DEM: the deposit front)");
   an_cmd->add_option("run", an.run, "Directory of a landslide run")->required();
   an_cmd->add_option("--out", an.out, "Output directory (default RUN/analysis)");
+  an_cmd->add_option("--front-thickness", an.front_thickness,
+                     "DEM runs: the thinnest deposit counted in the run-out's front (m, >= 0; default the run's "
+                     "runout.front_thickness, the rule's d/4 where thicker)");
   an_cmd->add_flag("--force", an.force, "Overwrite an earlier analysis");
 
   CompareOptions cmp;

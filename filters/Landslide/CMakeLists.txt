@@ -1,4 +1,5 @@
 set(classes
+  vtkLandslideDepositFront
   vtkLandslideDepositGeometry
   vtkLandslidePlasticStrainField
   vtkLandslideRunout

@@ -132,5 +132,35 @@
       </DoubleVectorProperty>
       <Hints><ShowInMenu category="Landslide"/></Hints>
     </SourceProxy>
+    <SourceProxy name="LandslideDepositFront" class="vtkLandslideDepositFront" label="Landslide Deposit Front">
+      <Documentation short_help="Front of a DEM deposit's continuous mass and a column collapse's run-out.">
+        The solver's front rule on DEM grains: from the median grain forward in bins two grain sizes wide, the
+        deposit ends before the first bin whose solid thickness is under max(d/4, MinThickness). Gives the
+        front, the detached grains, the final height and, with InitialLength, (L - L0)/L0 as a one-row table;
+        re-measures a finished run with another front thickness.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkDataSet"/></DataTypeDomain>
+        <Documentation>DEM grains (dem.pvd) with semi_axes, blockiness and orientation, or equivalent_diameter.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MinThickness" command="SetMinThickness" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Thinnest deposit counted (m), where thicker than d/4 (the scene key runout.front_thickness).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="InitialLength" command="SetInitialLength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>A column collapse's initial length L0 (m), the column on x in [0, L0]; 0: no normalised run-out.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GrainSize" command="SetGrainSize" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Grain size d (m); 0 reads the snapshot's grain_size_m, else the median equivalent diameter.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SliceThickness" command="SetSliceThickness" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>DEM slice thickness (m); 0 reads the snapshot's slice_thickness_m.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="Landslide"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

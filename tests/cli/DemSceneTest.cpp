@@ -7,6 +7,7 @@
 #include <vtkCellData.h>
 #include <vtkIdList.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -118,6 +119,31 @@ TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
   EXPECT_NEAR(st["deposit"]["final_height_m"].get<double>(), s["deposit"]["final_height_m"].get<double>(), 1e-12);
   EXPECT_LE(st["runout"]["final_length_m"].get<double>(), L);
   std::printf("front half a diameter thick: normalised run-out %.3f\n", st["runout"]["normalised"].get<double>());
+  // `landslide analyze` re-measures the finished run from its snapshots (vtkLandslideDepositFront over the
+  // solver's rule): with the run's own thickness it gives the summary's run-out, and with 0.005 m that of
+  // the second run, so a front thickness can be chosen after the run.
+  for (const auto& [thickness, summary] : {std::pair{std::string(), &s}, std::pair{std::string("0.005"), &st}}) {
+    const fs::path an = dir / ("analysis" + thickness);
+    const auto ra = runLandslide("analyze " + out.string() + " --out " + an.string() +
+                                     (thickness.empty() ? "" : " --front-thickness " + thickness),
+                                 dir);
+    ASSERT_EQ(ra.status, 0) << ra.err;
+    const auto ja = nlohmann::json::parse(readAll(an / "analysis.json"));
+    EXPECT_EQ(ja["setup"], "column_collapse");
+    for (const char* key : {"final_length_m", "normalised", "front_thickness_m", "initial_length_m"})
+      EXPECT_NEAR(ja["runout"][key].get<double>(), (*summary)["runout"][key].get<double>(), 1e-12) << key << " " << thickness;
+    EXPECT_EQ(ja["runout"]["reached_end_wall"], (*summary)["runout"]["reached_end_wall"]);
+    EXPECT_EQ(ja["deposit"]["detached_particles"], (*summary)["deposit"]["detached_particles"]);
+    EXPECT_NEAR(ja["deposit"]["final_height_m"].get<double>(), (*summary)["deposit"]["final_height_m"].get<double>(), 1e-12);
+    EXPECT_EQ(ja["front_over_time"].size(), (*summary)["snapshots"].get<std::size_t>());
+  }
+  for (const char* bad : {"-0.001", "nan"}) {
+    const auto rb = runLandslide("analyze " + out.string() + " --out " + (dir / "bad").string() + " --front-thickness " + bad, dir);
+    EXPECT_EQ(rb.status, 2) << bad;
+    EXPECT_NE(rb.err.find("--front-thickness"), std::string::npos) << rb.err;
+    EXPECT_NE(rb.err.find(">= 0"), std::string::npos) << rb.err;
+    EXPECT_FALSE(fs::exists(dir / "bad")) << bad;
+  }
 
   // A taller column runs out further relative to its length, as both planar laws say (the comparison
   // of magnitudes over a = 0.5, 1, 2 for spheres and super-quadrics is bench/column_collapse_sweep.sh).
@@ -144,6 +170,9 @@ TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
     ASSERT_NE(pd->GetArray(name), nullptr) << name;
     EXPECT_EQ(pd->GetArray(name)->GetNumberOfComponents(), comps) << name;
   }
+  // What the deposit-front filter reads in ParaView without being told.
+  for (const char* name : {"slice_thickness_m", "grain_size_m"}) ASSERT_NE(g->GetFieldData()->GetArray(name), nullptr) << name;
+  EXPECT_NEAR(g->GetFieldData()->GetArray("grain_size_m")->GetTuple1(0), 0.01, 1e-12);
   // Grains rest on the floor: the lowest centre is about a radius up.
   double ymin = 1e9;
   for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) ymin = std::min(ymin, g->GetPoint(i)[1]);
@@ -209,6 +238,12 @@ TEST(DemScene, DepositStoppedByTheEndWallIsFlaggedAndWarned) {
   EXPECT_TRUE(s["runout"]["reached_end_wall"].get<bool>()) << s["runout"].dump();
   EXPECT_NE(s.value("warning", "").find("lower bound"), std::string::npos);
   EXPECT_NE(r.err.find("warning: the deposit reached the end wall"), std::string::npos) << r.err;
+  // Re-measured afterwards, it says so too.
+  const auto ra = runLandslide("analyze " + (dir / "run").string(), dir);
+  ASSERT_EQ(ra.status, 0) << ra.err;
+  EXPECT_NE(ra.err.find("warning: the deposit reached the end wall"), std::string::npos) << ra.err;
+  const auto a = nlohmann::json::parse(readAll(dir / "run" / "analysis" / "analysis.json"));
+  EXPECT_TRUE(a["runout"]["reached_end_wall"].get<bool>());
 }
 
 TEST(DemScene, PackedSpheresReachARandomPackingSolidFraction) {

@@ -11,10 +11,12 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <cmath>
 #include <functional>
 
+#include "vtkLandslideDepositFront.h"
 #include "vtkLandslideDepositGeometry.h"
 #include "vtkLandslidePlasticStrainField.h"
 #include "vtkLandslideRunout.h"
@@ -176,6 +178,90 @@ TEST(Runout, TranslatedBlockRunsOutByItsTranslation) {
   const double fall = fieldOf(t, "fall_height_m"), reach = fieldOf(t, "reach_m");
   EXPECT_NEAR(std::atan2(fall, reach) * 180 / M_PI, fieldOf(t, "travel_angle_deg"), 1e-9);
   EXPECT_EQ(t->GetNumberOfRows(), 1);
+}
+
+// DEM grains d = 1 cm in a slice one grain thick, as `landslide run` writes them: a block 10 grains long
+// and 5 high on x in [0, 0.1], a monolayer sheet of 10 grains ahead of it (its last grain an ellipsoid
+// 8 x 4 x 4 mm, its long axis along x, or along y when turned a quarter about z) and one grain far ahead.
+vtkSmartPointer<vtkUnstructuredGrid> grainsWithSheet(bool turned) {
+  auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  auto make = [&](const char* name, int comps) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(comps);
+    g->GetPointData()->AddArray(a);
+    return a.GetPointer();
+  };
+  vtkDoubleArray* axes = make("semi_axes", 3);
+  vtkDoubleArray* block = make("blockiness", 1);
+  vtkDoubleArray* quat = make("orientation", 4);
+  pts->SetDataTypeToDouble();
+  auto add = [&](double x, double y, double a, double b, const double* q) {
+    pts->InsertNextPoint(x, y, 0.0);
+    const double ax[3] = {a, b, b};
+    axes->InsertNextTuple(ax);
+    block->InsertNextValue(2.0);
+    quat->InsertNextTuple(q);
+  };
+  const double identity[4] = {1, 0, 0, 0}, quarter[4] = {std::sqrt(0.5), 0, 0, std::sqrt(0.5)};
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 5; ++j) add(0.005 + 0.01 * i, 0.005 + 0.01 * j, 0.005, 0.005, identity);
+  // The sheet's centres sit off the bin edges (bins 2 cm wide from the median grain at x = 0.065).
+  for (int i = 0; i < 9; ++i) add(0.1075 + 0.01 * i, 0.005, 0.005, 0.005, identity);
+  add(0.1975, 0.004, 0.008, 0.004, turned ? quarter : identity);
+  add(0.3, 0.005, 0.005, 0.005, identity);
+  g->SetPoints(pts);
+  vtkNew<vtkFieldData> fd;
+  for (const auto& [name, value] : {std::pair{"slice_thickness_m", 0.01}, {"grain_size_m", 0.01}}) {
+    vtkNew<vtkDoubleArray> f;
+    f->SetName(name);
+    f->InsertNextValue(value);
+    g->GetFieldData()->AddArray(f);
+  }
+  return g;
+}
+
+TEST(DepositFront, SheetCountsUntilThickerThanItIsAskedFor) {
+  // Two grains a bin: the sheet is 2 (pi/6) d^3 / (2 d d) = 0.52 d thick, over the rule's d/4.
+  for (bool turned : {false, true}) {
+    vtkNew<vtkLandslideDepositFront> f;
+    f->SetInputData(grainsWithSheet(turned));
+    f->SetInitialLength(0.1);
+    f->Update();
+    vtkTable* t = f->GetOutput();
+    const double tip = turned ? 0.1975 + 0.004 : 0.1975 + 0.008;  // the ellipsoid's leading point
+    EXPECT_NEAR(fieldOf(t, "front_x_m"), tip, 1e-12) << turned;
+    EXPECT_NEAR(fieldOf(t, "normalised_runout"), (tip - 0.1) / 0.1, 1e-10);
+    EXPECT_NEAR(fieldOf(t, "front_thickness_m"), 0.0025, 1e-15);
+    EXPECT_NEAR(fieldOf(t, "detached_particles"), 1.0, 1e-12);  // the grain far ahead
+    EXPECT_NEAR(fieldOf(t, "final_height_m"), 0.05, 1e-12);
+    EXPECT_EQ(t->GetNumberOfRows(), 1);
+  }
+  // A deposit at least 6 mm thick: the sheet is not, and the mass ends at the block's front.
+  vtkNew<vtkLandslideDepositFront> f;
+  f->SetInputData(grainsWithSheet(false));
+  f->SetMinThickness(0.006);
+  f->Update();
+  EXPECT_NEAR(fieldOf(f->GetOutput(), "front_x_m"), 0.1, 1e-12);
+  EXPECT_NEAR(fieldOf(f->GetOutput(), "front_thickness_m"), 0.006, 1e-15);
+  EXPECT_NEAR(fieldOf(f->GetOutput(), "detached_particles"), 11.0, 1e-12);
+  EXPECT_TRUE(std::isnan(fieldOf(f->GetOutput(), "normalised_runout"))) << "no L0 given";
+}
+
+TEST(DepositFront, SliceThicknessIsNeeded) {
+  auto g = grainsWithSheet(false);
+  g->GetFieldData()->RemoveArray("slice_thickness_m");
+  vtkNew<vtkLandslideDepositFront> f;
+  f->SetInputData(g);
+  f->GlobalWarningDisplayOff();  // the error is expected: keep it off the output
+  f->Update();
+  f->GlobalWarningDisplayOn();
+  EXPECT_EQ(f->GetOutput()->GetNumberOfColumns(), 0);
+  // Told the slice thickness, the same grains measure as with the field data.
+  f->SetSliceThickness(0.01);
+  f->Update();
+  EXPECT_NEAR(fieldOf(f->GetOutput(), "front_x_m"), 0.1975 + 0.008, 1e-12);
 }
 
 TEST(PlasticStrainField, UniformFieldInsideAndMaskedOutside) {

@@ -159,13 +159,13 @@ PhaseRecord DemRunoutPhase::run(RunContext& c) {
   const VtuEncoding encoding = std::get<std::string>(scene.value("output.vtu_encoding")) == "appended_raw"
                                    ? VtuEncoding::AppendedRaw
                                    : VtuEncoding::InlineBase64;
+  const double d_mean = grainShapes(scene).meanEquivalentDiameter();
   auto snapshot = [&](const dem::DemSolver& s) {
     char name[32];
     std::snprintf(name, sizeof name, "%06zu.vtu", k.snapshots++);
-    writeDemParticlesVtu(s.particles(), c.dir / "dem" / name, t0 + s.time(), encoding);
+    writeDemParticlesVtu(s.particles(), c.dir / "dem" / name, t0 + s.time(), encoding, W, d_mean);
     pvd.add(t0 + s.time(), std::string("dem/") + name);
   };
-  const double d_mean = grainShapes(scene).meanEquivalentDiameter();
   const double out_dt = scene.number("runout.output_interval");
   const double hist_dt = 0.05;
   if (!resume) k.next_output = out_dt;
