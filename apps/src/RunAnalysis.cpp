@@ -178,7 +178,6 @@ nlohmann::json analyzeDemRun(const fs::path& run, const fs::path& out, std::opti
     f->Update();
     return vtkSmartPointer<vtkTable>(f->GetOutput());
   };
-  fs::create_directories(out);
   nlohmann::json front = nlohmann::json::array();
   vtkSmartPointer<vtkTable> last;
   for (const Snapshot& s : snaps) {
@@ -203,6 +202,8 @@ nlohmann::json analyzeDemRun(const fs::path& run, const fs::path& out, std::opti
     runout["floor_length_m"] = ds.floor_length;
   }
   a["runout"] = runout;
+  // Written only once every snapshot is measured: a run with a missing snapshot leaves nothing behind.
+  fs::create_directories(out);
   writeFileAtomically(out / "analysis.json", a.dump(2) + "\n");
   return a;
 }

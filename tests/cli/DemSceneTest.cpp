@@ -144,6 +144,13 @@ TEST(DemScene, ColumnCollapseWritesRunoutDepositAndReadableSnapshots) {
     EXPECT_NE(rb.err.find(">= 0"), std::string::npos) << rb.err;
     EXPECT_FALSE(fs::exists(dir / "bad")) << bad;
   }
+  // A run missing a snapshot fails to analyse (exit 1) and leaves no half-written analysis.
+  fs::rename(out / "dem" / "000000.vtu", dir / "000000.vtu");
+  const auto rm = runLandslide("analyze " + out.string() + " --out " + (dir / "partial").string(), dir);
+  EXPECT_EQ(rm.status, 1) << rm.err;
+  EXPECT_NE(rm.err.find("missing snapshot"), std::string::npos) << rm.err;
+  EXPECT_FALSE(fs::exists(dir / "partial"));
+  fs::rename(dir / "000000.vtu", out / "dem" / "000000.vtu");
 
   // A taller column runs out further relative to its length, as both planar laws say (the comparison
   // of magnitudes over a = 0.5, 1, 2 for spheres and super-quadrics is bench/column_collapse_sweep.sh).
