@@ -47,23 +47,27 @@ int analyzeCommand(const AnalyzeOptions& o) {
               << ": not allowed: a thickness in metres, >= 0\nlandslide: nothing was written\n";
     return kExitBadInput;
   }
-  if (o.front_thickness && sph) {
-    std::cerr << "error: --front-thickness applies to a DEM run (dem.pvd without sph.pvd); " << run.string()
-              << " is an SPH run\nlandslide: nothing was written\n";
+  if (o.front_thickness && !dem) {
+    std::cerr << "error: --front-thickness applies to a run with DEM grains (dem.pvd: a DEM set-up or a "
+                 "landslide); "
+              << run.string() << " is an SPH run without them\nlandslide: nothing was written\n";
     return kExitBadInput;
   }
   const fs::path out = o.out.empty() ? run / "analysis" : fs::path(o.out);
   if (refuseOutputDirectory(out, o.force)) return kExitBadInput;
   if (!sph) return analyzeDem(o, run, out);
   try {
-    const auto a = analyzeRun(run, out);
+    const auto a = analyzeRun(run, out, o.front_thickness);
     const auto& s = a["slip_surface"];
     std::cout << "landslide analyze: " << (s["found"].get<bool>() ? "slip surface found" : "no slip surface");
     if (s["found"].get<bool>())
       std::cout << " (max depth " << s["max_depth_m"] << " m, length " << s["length_m"] << " m), mobilised volume "
                 << a["mobilised_volume_m3"] << " m^3";
-    std::cout << "; run-out " << a["runout_distance_m"] << " m\n  results: " << (out / "analysis.json").string()
-              << "\n";
+    std::cout << "; run-out " << a["runout_distance_m"] << " m";
+    if (a.contains("dem_deposit") && a["dem_deposit"].is_object() && a["dem_deposit"].contains("runout_distance_m"))
+      std::cout << "; the grains' deposit runs out " << a["dem_deposit"]["runout_distance_m"] << " m beyond the slip "
+                << "surface (deposit at least " << a["dem_deposit"]["front_thickness_m"] << " m thick)";
+    std::cout << "\n  results: " << (out / "analysis.json").string() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitRunFailed;

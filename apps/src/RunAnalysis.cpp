@@ -76,9 +76,40 @@ void writeXml(Data* data, const fs::path& path) {
   writeXmlFile(w, data, path);  // inline: readable by Debian 12's ParaView (see VtuWriter.hpp)
 }
 
+// A landslide's DEM deposit (RUN/dem.pvd beside sph.pvd): its front by the solver's rule on the last
+// snapshot, and the run-out beyond the slip surface's lower exit that summary.json gives. Null where the
+// snapshot predates the field data the filter reads (slice_thickness_m, grain_size_m).
+nlohmann::json demDepositOf(const fs::path& run, std::optional<double> front_thickness) {
+  const Snapshot s = readCollection(run, "dem.pvd").back();
+  vtkSmartPointer<vtkUnstructuredGrid> grains = readSnapshot(s.file);
+  if (!std::isfinite(field(grains, "slice_thickness_m")) || !std::isfinite(field(grains, "grain_size_m")))
+    return nullptr;
+  nlohmann::json runout;
+  if (std::ifstream in(run / "summary.json"); in) {
+    const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+    if (summary.is_object() && summary.contains("runout")) runout = summary["runout"];
+  }
+  vtkNew<vtkLandslideDepositFront> f;
+  f->SetInputData(grains);
+  // The run's own effective thickness (max(d/4, runout.front_thickness)) unless another is asked for.
+  f->SetMinThickness(front_thickness.value_or(runout.value("front_thickness_m", 0.0)));
+  f->Update();
+  const double x = field(f->GetOutput(), "front_x_m");
+  nlohmann::json d = {{"source", s.file.string()},
+                      {"time_s", s.time},
+                      {"front_x_m", number(x)},
+                      {"front_thickness_m", number(field(f->GetOutput(), "front_thickness_m"))},
+                      {"detached_particles", static_cast<std::size_t>(field(f->GetOutput(), "detached_particles"))}};
+  if (runout.contains("lower_exit_x_m")) {
+    d["lower_exit_x_m"] = runout["lower_exit_x_m"];
+    d["runout_distance_m"] = number(x - runout["lower_exit_x_m"].get<double>());
+  }
+  return d;
+}
+
 }  // namespace
 
-nlohmann::json analyzeRun(const fs::path& run, const fs::path& out) {
+nlohmann::json analyzeRun(const fs::path& run, const fs::path& out, std::optional<double> front_thickness) {
   const std::vector<Snapshot> snaps = readCollection(run);
   vtkSmartPointer<vtkUnstructuredGrid> last = readSnapshot(snaps.back().file);
   fs::create_directories(out);
@@ -154,6 +185,7 @@ nlohmann::json analyzeRun(const fs::path& run, const fs::path& out) {
         {"com_travel_m", number(field(deposit->GetOutput(), "com_travel_m"))}}},
       {"plane_strain_note", "volumes and areas are per metre of width when dimension is 2"},
   };
+  if (fs::exists(run / "dem.pvd")) a["dem_deposit"] = demDepositOf(run, front_thickness);
   writeFileAtomically(out / "analysis.json", a.dump(2) + "\n");
   return a;
 }

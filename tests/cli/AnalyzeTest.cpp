@@ -168,11 +168,12 @@ TEST(Analyze, StableSlopeHasNoSlipSurface) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto a = nlohmann::json::parse(readAll(dir / "run" / "analysis" / "analysis.json"));
   EXPECT_FALSE(a["slip_surface"]["found"].get<bool>()) << "spurious slip surface on a stable slope";
-  // The front thickness is the DEM deposit rule's: asked of an SPH run, it is refused, nothing written.
+  // The front thickness is the DEM deposit rule's: asked of an SPH run without grains, it is refused,
+  // nothing written.
   const auto ft = runLandslide("analyze " + (dir / "run").string() + " --front-thickness 0.002 --out " +
                                    (dir / "ft").string(), dir);
   EXPECT_EQ(ft.status, 2);
-  EXPECT_NE(ft.err.find("--front-thickness applies to a DEM run"), std::string::npos) << ft.err;
+  EXPECT_NE(ft.err.find("--front-thickness applies to a run with DEM grains"), std::string::npos) << ft.err;
   EXPECT_FALSE(fs::exists(dir / "ft"));
   fs::remove_all(dir);
 }

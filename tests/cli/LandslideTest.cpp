@@ -77,6 +77,27 @@ TEST(Landslide, CoarseGrainsFailRunOutConserveMassAndCompare) {
     EXPECT_GT(s["runout"]["distance_m"].get<double>(), 0.0);
   }
   {
+    SCOPED_TRACE("AnalyzeReMeasuresTheGrainsDepositFront");
+    // `analyze` measures the last DEM snapshot by the deposit's own rule (vtkLandslideDepositFront): the
+    // run's front and run-out beyond the slip surface's lower exit, and a thicker front no further out.
+    const auto s = summaryOf(scratch / "run");
+    const fs::path an = scratch / "reanalysis", thick = scratch / "reanalysis_thick";
+    ASSERT_EQ(runLandslide("analyze " + (scratch / "run").string() + " --out " + an.string(), scratch).status, 0);
+    const auto d = nlohmann::json::parse(readAll(an / "analysis.json"))["dem_deposit"];
+    ASSERT_TRUE(d.is_object()) << d.dump();
+    EXPECT_NEAR(d["front_x_m"].get<double>(), s["runout"]["front_x_m"].get<double>(), 1e-9);
+    EXPECT_NEAR(d["runout_distance_m"].get<double>(), s["runout"]["distance_m"].get<double>(), 1e-9);
+    EXPECT_NEAR(d["front_thickness_m"].get<double>(), s["runout"]["front_thickness_m"].get<double>(), 1e-12);
+    const auto r = runLandslide("analyze " + (scratch / "run").string() + " --out " + thick.string() +
+                                    " --front-thickness 0.5", scratch);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto dt = nlohmann::json::parse(readAll(thick / "analysis.json"))["dem_deposit"];
+    EXPECT_NEAR(dt["front_thickness_m"].get<double>(), 0.5, 1e-12);
+    EXPECT_LE(dt["front_x_m"].get<double>(), d["front_x_m"].get<double>());
+    std::printf("deposit front %.3f m (at least %.3f m thick), %.3f m at least 0.5 m thick\n",
+                d["front_x_m"].get<double>(), d["front_thickness_m"].get<double>(), dt["front_x_m"].get<double>());
+  }
+  {
     SCOPED_TRACE("CompareHoldsOnARerunAndFailsWhenTheFrictionMovesTheDeposit");
     const fs::path ref = scratch / "reference";
     ASSERT_EQ(runLandslide("compare " + (scratch / "run").string() + " " + ref.string() + " --make-reference",
