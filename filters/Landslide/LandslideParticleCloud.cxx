@@ -6,6 +6,7 @@
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkTable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -84,6 +85,17 @@ void SetFieldNumber(vtkFieldData* fd, const char* name, double value) {
   a->SetValue(0, value);
   fd->RemoveArray(name);
   fd->AddArray(a);
+}
+
+void SetOneRow(vtkTable* table, std::initializer_list<std::pair<const char*, double>> row) {
+  for (const auto& [name, value] : row) {
+    vtkNew<vtkDoubleArray> col;
+    col->SetName(name);
+    col->SetNumberOfTuples(1);
+    col->SetValue(0, value);
+    table->AddColumn(col);
+    SetFieldNumber(table->GetFieldData(), name, value);
+  }
 }
 
 }  // namespace landslide_filters

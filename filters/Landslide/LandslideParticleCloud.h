@@ -3,13 +3,16 @@
 #ifndef LandslideParticleCloud_h
 #define LandslideParticleCloud_h
 
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "landslide/coupling/ParticleCloud.hpp"
 
 class vtkDataSet;
 class vtkFieldData;
+class vtkTable;
 
 namespace landslide_filters {
 
@@ -38,6 +41,9 @@ inline HeightField GroundSurface(const ParticleCloud& cloud, double bin, double 
 
 // Writes a named one-value array into field data (replacing one of the same name).
 void SetFieldNumber(vtkFieldData* fd, const char* name, double value);
+
+// A one-row table of named numbers, each also as field data (what "Plot Data Over Time" and scripts read).
+void SetOneRow(vtkTable* table, std::initializer_list<std::pair<const char*, double>> row);
 
 }  // namespace landslide_filters
 

@@ -5,10 +5,8 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
-#include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkTable.h"
@@ -120,18 +118,9 @@ int vtkLandslideDepositFront::RequestData(
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double L0 = this->InitialLength;
   const bool any = grains.size() > 0;
-  const std::pair<const char*, double> row[] = { { "time_s", time }, { "front_x_m", any ? f.x : nan },
+  SetOneRow(output, { { "time_s", time }, { "front_x_m", any ? f.x : nan },
     { "front_thickness_m", f.thickness }, { "detached_particles", static_cast<double>(f.detached) },
     { "final_height_m", landslide::coupling::highestTop(grains) },
-    { "normalised_runout", any && L0 > 0 ? (f.x - L0) / L0 : nan } };
-  for (const auto& [name, value] : row)
-  {
-    vtkNew<vtkDoubleArray> col;
-    col->SetName(name);
-    col->SetNumberOfTuples(1);
-    col->SetValue(0, value);
-    output->AddColumn(col);
-    SetFieldNumber(output->GetFieldData(), name, value);
-  }
+    { "normalised_runout", any && L0 > 0 ? (f.x - L0) / L0 : nan } });
   return 1;
 }

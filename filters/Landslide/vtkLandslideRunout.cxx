@@ -4,11 +4,9 @@
 
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
-#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkTable.h"
 
@@ -96,18 +94,9 @@ int vtkLandslideRunout::RequestData(
   const double reach = moved.empty() ? 0.0 : dir * (front - crown_x);
   const double angle = reach > 0 ? std::atan2(fall, reach) * 180.0 / M_PI : nan;
 
-  const std::pair<const char*, double> row[] = { { "time_s", time }, { "front_x_m", front },
+  SetOneRow(output, { { "time_s", time }, { "front_x_m", front },
     { "runout_distance_m", runout }, { "travel_angle_deg", angle }, { "fall_height_m", fall },
     { "reach_m", reach }, { "mass_fraction_beyond_toe", total_mass > 0 ? beyond / total_mass : 0.0 },
-    { "mobilised_particles", static_cast<double>(moved.size()) } };
-  for (const auto& [name, value] : row)
-  {
-    vtkNew<vtkDoubleArray> col;
-    col->SetName(name);
-    col->SetNumberOfTuples(1);
-    col->SetValue(0, value);
-    output->AddColumn(col);
-    SetFieldNumber(output->GetFieldData(), name, value);
-  }
+    { "mobilised_particles", static_cast<double>(moved.size()) } });
   return 1;
 }

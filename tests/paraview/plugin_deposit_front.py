@@ -8,21 +8,11 @@ import sys
 
 from paraview.simple import *  # noqa: F401,F403  (ParaView's scripting interface)
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pvcheck import check, field, finish, load  # noqa: E402
+
 plugin, run = sys.argv[1], sys.argv[2]
-LoadPlugin(plugin, remote=False, ns=globals())
-failures = []
-
-
-def check(condition, message):
-    print(("ok   " if condition else "FAIL ") + message)
-    if not condition:
-        failures.append(message)
-
-
-def field(proxy, name):
-    array = proxy.GetClientSideObject().GetOutputDataObject(0).GetFieldData().GetArray(name)
-    return array.GetTuple1(0) if array else float("nan")
-
+load(plugin, globals())
 
 summary = json.load(open(os.path.join(run, "summary.json")))
 L0 = summary["runout"]["initial_length_m"]
@@ -42,5 +32,4 @@ thick.UpdatePipeline(last)
 check(abs(field(thick, "front_thickness_m") - 0.005) < 1e-12 and field(thick, "front_x_m") <= field(front, "front_x_m"),
       "a front at least 5 mm thick ends at %.4f m, no further than the d/4 front at %.4f m"
       % (field(thick, "front_x_m"), field(front, "front_x_m")))
-print("%d failed" % len(failures))
-sys.exit(1 if failures else 0)
+finish()

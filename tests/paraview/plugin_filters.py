@@ -6,29 +6,13 @@ import math
 import os
 import sys
 
-from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403  (ParaView's scripting interface)
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pvcheck import check, field, finish, load, output  # noqa: E402
+
 plugin, run = sys.argv[1], sys.argv[2]
-LoadPlugin(plugin, remote=False, ns=globals())
-failures = []
-
-
-def check(condition, message):
-    print(("ok   " if condition else "FAIL ") + message)
-    if not condition:
-        failures.append(message)
-
-
-def output(proxy, port=0):
-    """The filter's VTK output (pvbatch runs serial and built-in, so the object is local)."""
-    return proxy.GetClientSideObject().GetOutputDataObject(port)
-
-
-def field(proxy, name, port=0):
-    array = output(proxy, port).GetFieldData().GetArray(name)
-    return array.GetTuple1(0) if array else float("nan")
-
+load(plugin, globals())
 
 summary = json.load(open(os.path.join(run, "summary.json")))
 analysis = json.load(open(os.path.join(run, "analysis", "analysis.json")))
@@ -78,5 +62,4 @@ check(abs(field(runout, "runout_distance_m") - analysis["runout_distance_m"]) < 
       "run-out %.3f m as in the headless analysis" % field(runout, "runout_distance_m"))
 check(field(runout, "runout_distance_m") >= 0.0, "run-out is not negative")
 
-print("%d failed" % len(failures))
-sys.exit(1 if failures else 0)
+finish()
