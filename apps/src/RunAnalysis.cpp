@@ -69,6 +69,10 @@ double field(vtkDataObject* d, const char* name) {
 }
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+// A count the filters give as a double (null where a filter gave none).
+nlohmann::json count(double v) {
+  return std::isfinite(v) && v >= 0 ? nlohmann::json(static_cast<std::size_t>(v)) : nlohmann::json(nullptr);
+}
 
 template <class Writer, class Data>
 void writeXml(Data* data, const fs::path& path) {
@@ -99,7 +103,7 @@ nlohmann::json demDepositOf(const fs::path& run, std::optional<double> front_thi
                       {"time_s", s.time},
                       {"front_x_m", number(x)},
                       {"front_thickness_m", number(field(f->GetOutput(), "front_thickness_m"))},
-                      {"detached_particles", static_cast<std::size_t>(field(f->GetOutput(), "detached_particles"))}};
+                      {"detached_particles", count(field(f->GetOutput(), "detached_particles"))}};
   if (runout.contains("lower_exit_x_m")) {
     d["lower_exit_x_m"] = runout["lower_exit_x_m"];
     d["runout_distance_m"] = number(x - runout["lower_exit_x_m"].get<double>());
@@ -208,6 +212,9 @@ nlohmann::json analyzeDemRun(const fs::path& run, const fs::path& out, std::opti
     f->SetMinThickness(thickness);
     if (column) f->SetInitialLength(L0);
     f->Update();
+    if (f->GetOutput()->GetNumberOfColumns() == 0)
+      throw std::runtime_error("a snapshot of " + run.string() + "/dem.pvd holds no DEM grains (semi_axes, "
+                               "blockiness and orientation, or equivalent_diameter)");
     return vtkSmartPointer<vtkTable>(f->GetOutput());
   };
   nlohmann::json front = nlohmann::json::array();
@@ -225,7 +232,7 @@ nlohmann::json analyzeDemRun(const fs::path& run, const fs::path& out, std::opti
                       {"front_over_time", front},
                       {"deposit",
                        {{"final_height_m", number(field(last, "final_height_m"))},
-                        {"detached_particles", static_cast<std::size_t>(field(last, "detached_particles"))}}}};
+                        {"detached_particles", count(field(last, "detached_particles"))}}}};
   nlohmann::json runout = {{"final_length_m", number(fx)}, {"front_thickness_m", field(last, "front_thickness_m")}};
   if (column) {
     runout["initial_length_m"] = L0;
