@@ -10,6 +10,16 @@ namespace landslide::app {
 
 bool reachesEndWall(double front, const DemSetupSettings& ds) { return front >= ds.floor_length - ds.particles.diameter; }
 
+nlohmann::json columnRunout(const coupling::DepositFront& f, const DemSetupSettings& ds) {
+  const double L0 = ds.column_width;
+  return {{"initial_length_m", L0},
+          {"final_length_m", f.x},
+          {"normalised", (f.x - L0) / L0},
+          {"reached_end_wall", reachesEndWall(f.x, ds)},
+          {"floor_length_m", ds.floor_length},
+          {"front_thickness_m", f.thickness}};
+}
+
 bool isDemScene(const Scene& scene) { return std::get<std::string>(scene.value("solver")) == "dem"; }
 
 namespace {

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "Scene.hpp"
+#include "landslide/coupling/DepositMeasures.hpp"
 #include "landslide/dem/DemSolver.hpp"
 #include "landslide/dem/ParticleDistribution.hpp"
 
@@ -42,6 +45,10 @@ bool isDemScene(const Scene& scene);
 // A deposit front (or heap) within a mean diameter of the end wall was stopped by it: its run-out is
 // only a lower bound.
 bool reachesEndWall(double front, const DemSetupSettings& ds);
+// A column collapse's `runout` as summary.json and `landslide analyze` report it, from its deposit front:
+// initial_length_m (L0, the column on x in [0, L0]), final_length_m, normalised (L - L0)/L0,
+// reached_end_wall, floor_length_m, front_thickness_m.
+nlohmann::json columnRunout(const coupling::DepositFront& f, const DemSetupSettings& ds);
 // The contact.* keys (laws, modulus, restitution, friction, rolling) into DEM settings: a DEM scene's
 // and the landslide's grains read them alike.
 void applyContactKeys(const Scene& scene, dem::DemSettings& settings);

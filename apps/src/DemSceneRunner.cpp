@@ -345,14 +345,9 @@ RunOutcome runDemScene(const Scene& scene, const fs::path& dir, const RunSetup& 
   if (ds.setup == "column_collapse" && out.ok) {
     const coupling::DepositFront f = depositFront(p, ds.particles.diameter, ds.slice_thickness, ds.front_thickness);
     const double a = progress.initial_height / L0;
+    summary["runout"] = columnRunout(f, ds);
     // A deposit at the end wall was stopped by it: its run-out is only a lower bound.
-    const bool at_end = reachesEndWall(f.x, ds);
-    summary["runout"] = {{"initial_length_m", L0},
-                         {"final_length_m", f.x},
-                         {"normalised", (f.x - L0) / L0},
-                         {"reached_end_wall", at_end},
-                         {"floor_length_m", ds.floor_length},
-                         {"front_thickness_m", f.thickness}};
+    const bool at_end = summary["runout"]["reached_end_wall"].get<bool>();
     summary["deposit"] = {{"final_height_m", coupling::highestTop(p)},
                           {"initial_height_m", progress.initial_height},
                           {"aspect_ratio", a},

@@ -225,7 +225,6 @@ nlohmann::json analyzeDemRun(const fs::path& run, const fs::path& out, std::opti
     if (column) row["normalised"] = number(field(last, "normalised_runout"));
     front.push_back(row);
   }
-  const double fx = field(last, "front_x_m");
   nlohmann::json a = {{"source", snaps.back().file.string()},
                       {"time_s", snaps.back().time},
                       {"setup", ds.setup},
@@ -233,14 +232,12 @@ nlohmann::json analyzeDemRun(const fs::path& run, const fs::path& out, std::opti
                       {"deposit",
                        {{"final_height_m", number(field(last, "final_height_m"))},
                         {"detached_particles", count(field(last, "detached_particles"))}}}};
-  nlohmann::json runout = {{"final_length_m", number(fx)}, {"front_thickness_m", field(last, "front_thickness_m")}};
-  if (column) {
-    runout["initial_length_m"] = L0;
-    runout["normalised"] = number(field(last, "normalised_runout"));
-    runout["reached_end_wall"] = std::isfinite(fx) && reachesEndWall(fx, ds);
-    runout["floor_length_m"] = ds.floor_length;
-  }
-  a["runout"] = runout;
+  // The last snapshot's front as the solver's summary reports it (one builder of those keys for both).
+  coupling::DepositFront f;
+  f.x = field(last, "front_x_m");
+  f.thickness = field(last, "front_thickness_m");
+  a["runout"] = column ? columnRunout(f, ds)
+                       : nlohmann::json{{"final_length_m", number(f.x)}, {"front_thickness_m", f.thickness}};
   // Written only once every snapshot is measured: a run with a missing snapshot leaves nothing behind.
   fs::create_directories(out);
   writeFileAtomically(out / "analysis.json", a.dump(2) + "\n");
