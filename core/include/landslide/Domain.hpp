@@ -30,8 +30,13 @@ struct Domain {
     // Every step, over every particle: in parallel (a serial pass was a few % of a DEM step).
 #pragma omp parallel for schedule(static) reduction(|| : moved)
     for (long long i = 0; i < n; ++i)
-      if (separation(now[i], then[i]).squaredNorm() > limit2) moved = true;
+      if (movedFurtherThan(now[i], then[i], limit2)) moved = true;
     return moved;
+  }
+  // One point's part of that test (squared_distance: the distance squared), for a pass that moves the
+  // points and tests them at once (the DEM's drift).
+  bool movedFurtherThan(const Vec3& now, const Vec3& then, double squared_distance) const {
+    return separation(now, then).squaredNorm() > squared_distance;
   }
   // Maps a position back into [0, width) in z.
   void wrap(Vec3& x) const {

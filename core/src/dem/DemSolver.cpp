@@ -7,6 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include <omp.h>
 
 #include "landslide/ParallelFor.hpp"
 #include "landslide/dem/ContactCalibration.hpp"
@@ -52,6 +55,15 @@ Quat rotationOver(const Vec3& w, double squared_speed, double dt) {
   const double c = 1.0 - 0.5 * x2 * (1.0 - by12 * x2 * (1.0 - by30 * x2));
   const double s = 0.5 * dt * (1.0 - by6 * x2 * (1.0 - by20 * x2 * (1.0 - by42 * x2)));  // sin(x) / |w|
   return Quat(c, s * w.x(), s * w.y(), s * w.z());
+}
+
+// The block of the step's per-grain passes (kickAndDrift, sumForcesAndKick): one contiguous range per
+// thread, as parallelFor's static schedule gives, so each part is one long loop (blocks of 64 grains, for
+// the parts to find the block in cache, were 2% slower on the dense bed: the loops' overhead). No grain's
+// result depends on the blocks.
+std::size_t grainBlock(std::size_t n) {
+  const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+  return std::max<std::size_t>(64, (n + threads - 1) / threads);
 }
 }  // namespace
 
@@ -147,6 +159,7 @@ DemParticles& DemSolver::mutableParticles() {
   slots_hold_history_ = false;
   wall_records_.clear();
   pairs_built_at_.clear();
+  skin_exceeded_.reset();
   return particles_;
 }
 
@@ -162,7 +175,10 @@ void DemSolver::scaleMotion(double factor) {
 
 void DemSolver::updateCandidatePairs() {
   const auto& x = particles_.position;
-  if (slots_hold_history_ && !domain_.anyMovedFurtherThan(x, pairs_built_at_, 0.5 * pairs_skin_)) return;
+  // The step's drift tested the skin as it moved the grains; any other caller tests it here.
+  const std::optional<bool> tested = std::exchange(skin_exceeded_, std::nullopt);
+  if (slots_hold_history_ && !(tested ? *tested : domain_.anyMovedFurtherThan(x, pairs_built_at_, 0.5 * pairs_skin_)))
+    return;
   if (slots_hold_history_) pair_records_ = pairRecordsOfSlots();
   pairs_skin_ = settings_.neighbour_skin * particles_.maxBoundingRadius();
   broad_phase_.candidatePairs(particles_, domain_, pairs_, pairs_skin_);
@@ -246,48 +262,81 @@ const ContactHistory* DemSolver::findHistory(const std::vector<Record>& records,
 
 void DemSolver::step() {
   if (!forces_valid_) computeForces();
-  halfKick();
-  drift();
-  computeForces();
-  halfKick();
+  kickAndDrift();
+  contactForces();
+  const std::size_t failing = sumForcesAndKick();
+  forces_valid_ = true;
   time_ += dt_;
   ++step_;
-  guard();
-  updateRest();
+  guard(failing);
+  updateRest(summedKineticEnergy());
 }
 
-void DemSolver::halfKick() {
+[[gnu::always_inline]] inline void DemSolver::kickGrain(std::size_t i) {
   const double h = 0.5 * dt_;
-  parallelFor(0, particles_.size(), [&](std::size_t i) {
-    particles_.velocity[i] += h / particles_.mass[i] * particles_.force[i];
-    particles_.angular_momentum[i] += h * particles_.torque[i];
-    particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
+  particles_.velocity[i] += h / particles_.mass[i] * particles_.force[i];
+  particles_.angular_momentum[i] += h * particles_.torque[i];
+  particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
+}
+
+[[gnu::always_inline]] inline void DemSolver::driftGrain(std::size_t i) {
+  particles_.position[i] += dt_ * particles_.velocity[i];
+  domain_.wrap(particles_.position[i]);
+  const Vec3 w = particles_.angular_velocity[i];
+  const double squared_speed = w.squaredNorm();
+  const bool sphere = particles_.shape[i].isSphere();
+  if (squared_speed > 0.0) {
+    // Renormalised where the shape turns with it; a sphere's orientation is only shown (nothing of its
+    // motion reads it), and a product of unit quaternions drifts from unit length by rounding alone.
+    const Quat q = rotationOver(w, squared_speed, dt_) * particles_.orientation[i];
+    particles_.orientation[i] = sphere ? q : q.normalized();
+  }
+  // The angular velocity follows the new orientation where the inertia turned with it (not a sphere's).
+  if (!sphere) particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
+}
+
+// The grain-level parts of a step touch grain i alone, so one parallel region runs several of them, each
+// part over the thread's grains in its own loop: two regions where the kicks, the drift, the skin test,
+// the force sum, the guard and the kinetic energy took seven, each with its fork and join (a step of a
+// 1,000-grain bed on 2 threads is about 60 us). Each loop's iterations stay short and independent, as in
+// separate passes (one body running all the parts on a grain was 2% slower on the dense bed). Each grain
+// sees the same arithmetic in the same order: the run is bitwise that of the separate passes.
+void DemSolver::kickAndDrift() {
+  const std::size_t n = particles_.size();
+  const bool testable = pairs_built_at_.size() == n;
+  const double limit = 0.5 * pairs_skin_, squared_limit = limit * limit;
+  const std::size_t moved = firstWhereInBlocks(0, n, grainBlock(particles_.size()), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) kickGrain(i);
+    for (std::size_t i = lo; i < hi; ++i) driftGrain(i);
+    if (testable)
+      for (std::size_t i = lo; i < hi; ++i)
+        if (domain_.movedFurtherThan(particles_.position[i], pairs_built_at_[i], squared_limit)) return i;
+    return hi;
+  });
+  skin_exceeded_ = testable ? std::optional<bool>(moved < n) : std::nullopt;
+}
+
+std::size_t DemSolver::sumForcesAndKick() {
+  kinetic_scratch_.resize(particles_.size());
+  return firstWhereInBlocks(0, particles_.size(), grainBlock(particles_.size()), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) sumGrainForces(i);
+    for (std::size_t i = lo; i < hi; ++i) kickGrain(i);
+    for (std::size_t i = lo; i < hi; ++i) kinetic_scratch_[i] = particles_.kineticEnergy(i);
+    for (std::size_t i = lo; i < hi; ++i)
+      if (grainFails(i)) return i;
+    return hi;
   });
 }
 
-void DemSolver::drift() {
-  parallelFor(0, particles_.size(), [&](std::size_t i) {
-    particles_.position[i] += dt_ * particles_.velocity[i];
-    domain_.wrap(particles_.position[i]);
-    const Vec3 w = particles_.angular_velocity[i];
-    const double squared_speed = w.squaredNorm();
-    const bool sphere = particles_.shape[i].isSphere();
-    if (squared_speed > 0.0) {
-      // Renormalised where the shape turns with it; a sphere's orientation is only shown (nothing of its
-      // motion reads it), and a product of unit quaternions drifts from unit length by rounding alone.
-      const Quat q = rotationOver(w, squared_speed, dt_) * particles_.orientation[i];
-      particles_.orientation[i] = sphere ? q : q.normalized();
-    }
-    // The angular velocity follows the new orientation where the inertia turned with it (not a sphere's).
-    if (!sphere) particles_.angular_velocity[i] = particles_.angularVelocityFromMomentum(i);
-  });
-}
-
-void DemSolver::computeForces() {
+void DemSolver::contactForces() {
   diagnostics_ = DemDiagnostics{};
   pairForces();
   wallForces();
-  sumForces();
+}
+
+void DemSolver::computeForces() {
+  contactForces();
+  parallelFor(0, particles_.size(), [&](std::size_t i) { sumGrainForces(i); });
   forces_valid_ = true;
 }
 
@@ -377,28 +426,25 @@ void DemSolver::pairForces() {
   }
 }
 
-void DemSolver::sumForces() {
-  // One pass over the grains: each sums its pair forces in pair order, then its walls', then its weight
-  // (one pass where zeroing, pairs, walls and gravity took four).
-  const Vec3 g = settings_.gravity;
-  parallelFor(0, particles_.size(), [&](std::size_t i) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
-      const std::uint32_t k = incident_[e] >> 1;
-      if (!pair_touching_[k]) continue;
-      const PairForce& pf = pair_force_[k];
-      if (incident_[e] & 1u) {
-        f -= pf.on_a;
-        t += pf.torque_on_b;
-      } else {
-        f += pf.on_a;
-        t += pf.torque_on_a;
-      }
+[[gnu::always_inline]] inline void DemSolver::sumGrainForces(std::size_t i) {
+  // Its pair forces in pair order, then its walls', then its weight (one pass where zeroing, pairs,
+  // walls and gravity took four).
+  Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+  for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
+    const std::uint32_t k = incident_[e] >> 1;
+    if (!pair_touching_[k]) continue;
+    const PairForce& pf = pair_force_[k];
+    if (incident_[e] & 1u) {
+      f -= pf.on_a;
+      t += pf.torque_on_b;
+    } else {
+      f += pf.on_a;
+      t += pf.torque_on_a;
     }
-    const WallSum& w = wall_sums_[i];
-    particles_.force[i] = f + w.force + particles_.mass[i] * g;
-    particles_.torque[i] = t + w.torque;
-  });
+  }
+  const WallSum& w = wall_sums_[i];
+  particles_.force[i] = f + w.force + particles_.mass[i] * settings_.gravity;
+  particles_.torque[i] = t + w.torque;
 }
 
 // Grain i's contacts with the walls within `reach` of it: their force and torque into o, their records
@@ -545,29 +591,33 @@ void DemSolver::wallForces() {
   wall_records_ = std::move(records);
 }
 
-void DemSolver::guard() const {
-  const auto& p = particles_;
-  auto fail = [&](std::size_t i, const std::string& what) {
-    std::ostringstream m;
-    m << "DEM: " << what << " at particle " << p.id[i] << " (position " << p.position[i].transpose()
-      << " m, velocity " << p.velocity[i].transpose() << " m/s), step " << step_ << ", t = " << time_ << " s";
-    throw NumericalFailure(m.str());
-  };
+[[gnu::always_inline]] inline bool DemSolver::grainFinite(std::size_t i) const {
   // One test of the sum where there were thirteen: a NaN or an infinity in any term makes the sum NaN or
   // infinite (a grain's state is far from overflowing the sum of its finite terms).
-  auto finite = [&](std::size_t i) {
-    return std::isfinite(p.position[i].sum() + p.velocity[i].sum() + p.angular_momentum[i].sum() +
-                         p.orientation[i].coeffs().sum());
-  };
-  auto inside = [&](std::size_t i) {
-    for (int d = 0; d < (settings_.periodic_z ? 2 : 3); ++d)
-      if (p.position[i][d] < settings_.box_lower[d] || p.position[i][d] > settings_.box_upper[d]) return false;
-    return true;
-  };
-  // The first particle that fails, found in parallel (this runs every step), reported as a serial scan
-  // would report it.
-  const std::size_t first = firstWhere(0, p.size(), [&](std::size_t i) { return !(finite(i) && inside(i)); });
-  if (first < p.size()) fail(first, finite(first) ? "particle left the domain box" : "NaN or Inf in the particle state");
+  const auto& p = particles_;
+  return std::isfinite(p.position[i].sum() + p.velocity[i].sum() + p.angular_momentum[i].sum() +
+                       p.orientation[i].coeffs().sum());
+}
+
+[[gnu::always_inline]] inline bool DemSolver::grainFails(std::size_t i) const {
+  if (!grainFinite(i)) return true;
+  for (int d = 0; d < (settings_.periodic_z ? 2 : 3); ++d)
+    if (particles_.position[i][d] < settings_.box_lower[d] || particles_.position[i][d] > settings_.box_upper[d])
+      return true;
+  return false;
+}
+
+void DemSolver::guard(std::size_t first) const {
+  // `first`: the first grain that fails (grainFails), found in parallel as a serial scan would find it,
+  // or the grain count.
+  const auto& p = particles_;
+  if (first < p.size()) {
+    std::ostringstream m;
+    m << "DEM: " << (grainFinite(first) ? "particle left the domain box" : "NaN or Inf in the particle state")
+      << " at particle " << p.id[first] << " (position " << p.position[first].transpose() << " m, velocity "
+      << p.velocity[first].transpose() << " m/s), step " << step_ << ", t = " << time_ << " s";
+    throw NumericalFailure(m.str());
+  }
   if (diagnostics_.max_overlap_ratio > settings_.max_overlap_ratio) {
     std::ostringstream m;
     m << "DEM: contact overlap " << diagnostics_.max_overlap_ratio << " of the smaller radius exceeds the bound "
@@ -577,9 +627,8 @@ void DemSolver::guard() const {
   }
 }
 
-void DemSolver::updateRest() {
-  // One pass over the grains for both rules (meanKineticEnergy() is this total over the count).
-  const double ke = kineticEnergy();
+void DemSolver::updateRest(double ke) {
+  // ke: the total kinetic energy, for both rules (meanKineticEnergy() is it over the count).
   const double mean = particles_.size() ? ke / particles_.size() : 0.0;
   // The peak is kept whether or not the rule is on, so that a phase turning it on later measures
   // against the whole motion since the release.
@@ -597,6 +646,10 @@ double DemSolver::kineticEnergy() const {
   // Each grain's energy in parallel, summed in index order: the serial sum, bit for bit.
   kinetic_scratch_.resize(particles_.size());
   parallelFor(0, particles_.size(), [&](std::size_t i) { kinetic_scratch_[i] = particles_.kineticEnergy(i); });
+  return summedKineticEnergy();
+}
+
+double DemSolver::summedKineticEnergy() const {
   double e = 0.0;
   for (double k : kinetic_scratch_) e += k;
   return e;
@@ -644,6 +697,7 @@ void DemSolver::restore(const DemState& s) {
   DemParticles p = particlesOf(s);  // throws before anything of this solver changes
   particles_ = std::move(p);
   pairs_built_at_.clear();
+  skin_exceeded_.reset();
   pair_records_ = s.pair_contacts;
   slots_hold_history_ = false;
   wall_records_ = s.wall_contacts;

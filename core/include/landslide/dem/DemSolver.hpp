@@ -1,7 +1,8 @@
 #pragma once
 // The DEM time loop: velocity-Verlet for translation, angular momentum and unit quaternions for
 // rotation. One step is a short sequence of named parts:
-//   halfKick -> drift -> pairForces -> wallForces -> sumForces (pairs, walls, gravity) -> halfKick -> guard
+//   kickAndDrift (half kick, drift, skin test) -> pairForces -> wallForces
+//     -> sumForcesAndKick (pairs, walls, gravity; half kick; the guard's scan; energies) -> guard -> updateRest
 // Pair forces are computed in parallel into per-pair slots, and each particle sums its own in parallel
 // in the order of the pairs, so a run is bitwise reproducible for a fixed thread count (and, in fact,
 // for any).
@@ -114,12 +115,18 @@ class DemSolver {
 
  private:
   using Record = DemContactRecord;
-  void halfKick();
-  void drift();
-  void computeForces();
+  // The grain-level parts of a step, each on grain i alone.
+  void kickGrain(std::size_t i);       // half a step of velocity and angular momentum
+  void driftGrain(std::size_t i);      // a step of position and orientation
+  void sumGrainForces(std::size_t i);  // its force and torque: its pair forces, its walls', its weight
+  bool grainFinite(std::size_t i) const;
+  bool grainFails(std::size_t i) const;  // NaN or Inf in its state, or outside the box
+  // The passes of a step over the grains, each running several grain-level parts.
+  void kickAndDrift();  // and the candidate list's skin test, into skin_exceeded_
+  std::size_t sumForcesAndKick();  // the first grain that fails, or the grain count
+  void contactForces();  // pairForces and wallForces
+  void computeForces();  // contactForces and the force sum (outside a step)
   void pairForces();
-  // Each grain's force and torque: its pair forces, its walls', its weight.
-  void sumForces();
   // The contact of a candidate pair that is not two spheres (cj: j's periodic image nearest to i;
   // warm_normal: last step's normal, or null).
   std::optional<ContactGeometry> generalContact(std::size_t i, std::size_t j, const Vec3& cj,
@@ -134,8 +141,9 @@ class DemSolver {
   struct WallSum;
   struct WallBlock;
   void wallContacts(std::size_t i, double reach, WallSum& o, WallBlock& block) const;
-  void guard() const;
-  void updateRest();
+  void guard(std::size_t first_failing) const;
+  void updateRest(double kinetic_energy);
+  double summedKineticEnergy() const;  // of kinetic_scratch_, in grain order
   PairProperties pairProperties(std::size_t k) const;  // of candidate pair k
   PairProperties wallProperties(std::size_t i) const;
   const ContactHistory* findHistory(const std::vector<Record>& records, std::uint64_t key) const;
@@ -195,6 +203,9 @@ class DemSolver {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
   mutable std::vector<double> kinetic_scratch_;  // kineticEnergy()'s per-grain terms
   std::vector<Vec3> pairs_built_at_;  // positions when pairs_ was built; empty: stale
+  // The drift's skin test (some grain moved further than half the skin since pairs_ was built), taken by
+  // the next updateCandidatePairs; empty: not tested.
+  std::optional<bool> skin_exceeded_;
   double pairs_skin_ = 0.0;
   std::uint64_t pair_rebuilds_ = 0;
   double time_ = 0.0, dt_ = 0.0;
