@@ -47,7 +47,7 @@ std::size_t firstWhere(std::size_t begin, std::size_t end, Pred&& fails) {
   return static_cast<std::size_t>(first);
 }
 
-// firstWhere over blocks of `block` indices (as parallelBlocks): body(lo, hi) runs the block [lo, hi)
+// firstWhere over blocks of `block` indices (as parallelBlocks): body(b, lo, hi) runs block b, [lo, hi),
 // and returns the first index of it where its test failed, or hi. For a pass that runs several
 // per-index parts in one parallel region, each part over the block in its own loop (whose iterations
 // stay independent: the core overlaps several), where each part was its own region (the DEM's step).
@@ -58,7 +58,7 @@ std::size_t firstWhereInBlocks(std::size_t begin, std::size_t end, std::size_t b
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (long long b = 0; b < blocks; ++b) {
     const std::size_t lo = begin + static_cast<std::size_t>(b) * block, hi = std::min(end, lo + block);
-    const long long f = static_cast<long long>(body(lo, hi));
+    const long long f = static_cast<long long>(body(static_cast<std::size_t>(b), lo, hi));
     if (f < static_cast<long long>(hi) && f < first) first = f;
   }
   return static_cast<std::size_t>(first);

@@ -57,7 +57,7 @@ Quat rotationOver(const Vec3& w, double squared_speed, double dt) {
   return Quat(c, s * w.x(), s * w.y(), s * w.z());
 }
 
-// The block of the step's per-grain passes (kickAndDrift, sumForcesAndKick): one contiguous range per
+// The block of the step's per-grain passes (kickAndDrift): one contiguous range per
 // thread, as parallelFor's static schedule gives, so each part is one long loop (blocks of 64 grains, for
 // the parts to find the block in cache, were 2% slower on the dense bed: the loops' overhead). No grain's
 // result depends on the blocks.
@@ -263,8 +263,9 @@ const ContactHistory* DemSolver::findHistory(const std::vector<Record>& records,
 void DemSolver::step() {
   if (!forces_valid_) computeForces();
   kickAndDrift();
-  contactForces();
-  const std::size_t failing = sumForcesAndKick();
+  diagnostics_ = DemDiagnostics{};
+  pairForces();
+  const std::size_t failing = wallForcesSumAndKick();
   forces_valid_ = true;
   time_ += dt_;
   ++step_;
@@ -305,7 +306,7 @@ void DemSolver::kickAndDrift() {
   const std::size_t n = particles_.size();
   const bool testable = pairs_built_at_.size() == n;
   const double limit = 0.5 * pairs_skin_, squared_limit = limit * limit;
-  const std::size_t moved = firstWhereInBlocks(0, n, grainBlock(particles_.size()), [&](std::size_t lo, std::size_t hi) {
+  const std::size_t moved = firstWhereInBlocks(0, n, grainBlock(n), [&](std::size_t, std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) kickGrain(i);
     for (std::size_t i = lo; i < hi; ++i) driftGrain(i);
     if (testable)
@@ -316,9 +317,13 @@ void DemSolver::kickAndDrift() {
   skin_exceeded_ = testable ? std::optional<bool>(moved < n) : std::nullopt;
 }
 
-std::size_t DemSolver::sumForcesAndKick() {
-  kinetic_scratch_.resize(particles_.size());
-  return firstWhereInBlocks(0, particles_.size(), grainBlock(particles_.size()), [&](std::size_t lo, std::size_t hi) {
+std::size_t DemSolver::wallForcesSumAndKick() {
+  // In the walls' blocks, which fix the order of their records and diagnostics whatever the threads.
+  const std::size_t n = particles_.size();
+  kinetic_scratch_.resize(n);
+  const std::size_t block = prepareWallBlocks();
+  const std::size_t first = firstWhereInBlocks(0, n, block, [&](std::size_t b, std::size_t lo, std::size_t hi) {
+    wallBlock(b, lo, hi);
     for (std::size_t i = lo; i < hi; ++i) sumGrainForces(i);
     for (std::size_t i = lo; i < hi; ++i) kickGrain(i);
     for (std::size_t i = lo; i < hi; ++i) kinetic_scratch_[i] = particles_.kineticEnergy(i);
@@ -326,16 +331,14 @@ std::size_t DemSolver::sumForcesAndKick() {
       if (grainFails(i)) return i;
     return hi;
   });
-}
-
-void DemSolver::contactForces() {
-  diagnostics_ = DemDiagnostics{};
-  pairForces();
-  wallForces();
+  collectWallBlocks(block);
+  return first;
 }
 
 void DemSolver::computeForces() {
-  contactForces();
+  diagnostics_ = DemDiagnostics{};
+  pairForces();
+  wallForces();
   parallelFor(0, particles_.size(), [&](std::size_t i) { sumGrainForces(i); });
   forces_valid_ = true;
 }
@@ -400,11 +403,16 @@ void DemSolver::pairForces() {
           pair_touching_[k] = 1;
           touching[count++] = {k, *g, cj};
         }
+        // The springs turned onto the contacts' tangent planes in a pass of their own, ahead of the laws.
+        for (std::size_t t = 0; t < count; ++t) {
+          Vec3& spring = pair_history_[touching[t].k].tangential;
+          spring = TangentialContactLaw::turnedOntoTangentPlane(spring, touching[t].g.normal);
+        }
         for (std::size_t t = 0; t < count; ++t) {
           const Touching& c = touching[t];
           const std::size_t k = c.k;
           const auto [i, j] = pairs_[k];
-          const ContactResult r = evaluateContact(normal_law, tangential_law, rolling_law, c.g,
+          const ContactResult r = evaluateTurnedContact(normal_law, tangential_law, rolling_law, c.g,
                                                   {p.position[i], p.velocity[i], p.angular_velocity[i]},
                                                   {c.cj, p.velocity[j], p.angular_velocity[j]}, pairProperties(k),
                                                   dt_, pair_history_[k]);
@@ -550,34 +558,40 @@ void DemSolver::wallContacts(std::size_t i, double reach, WallSum& o, WallBlock&
             [](const Record& x, const Record& y) { return x.key < y.key; });
 }
 
-void DemSolver::wallForces() {
-  const std::size_t n = particles_.size();
-  wall_sums_.resize(n);
-  const auto& p = particles_;
+std::size_t DemSolver::prepareWallBlocks() {
   // Blocks of grains as in the pair loop: each with its records in key order and its diagnostics, so
   // that the whole does not depend on the thread count and no serial pass goes over every grain.
   // About 32 blocks (a dense bed on 2 threads was 1-2% slower with the pair loop's 128).
+  const std::size_t n = particles_.size();
   const std::size_t block = std::clamp<std::size_t>(n / 32, 64, 2048);
   const std::size_t blocks = (n + block - 1) / block;
+  wall_sums_.resize(n);
   if (wall_blocks_.size() < blocks) wall_blocks_.resize(blocks);  // kept with their capacity
-  parallelBlocks(0, n, block, [&](std::size_t b, std::size_t lo, std::size_t hi) {
-    WallBlock& wb = wall_blocks_[b];
-    wb.records.clear();
-    wb.diagnostics = DemDiagnostics{};
-    for (std::size_t i = lo; i < hi; ++i) {
-      WallSum& o = wall_sums_[i];
-      o.force.setZero();
-      o.torque.setZero();
-      const double reach = contact_bodies_[i].bounding_radius;
-      // Most grains are near no wall: they leave here, before the pose and the scratch (a tenth of a
-      // dense bed's step went to the grains that touch none).
-      bool near_wall = false;
-      for (std::size_t w = 0; w < planes_.size() && !near_wall; ++w)
-        near_wall = planes_[w].active && (p.position[i] - planes_[w].point).dot(planes_[w].normal) <= reach;
-      for (std::size_t m = 0; m < meshes_.size() && !near_wall; ++m) near_wall = meshes_[m].active;
-      if (near_wall) wallContacts(i, reach, o, wb);
-    }
-  });
+  return block;
+}
+
+void DemSolver::wallBlock(std::size_t b, std::size_t lo, std::size_t hi) {
+  const auto& p = particles_;
+  WallBlock& wb = wall_blocks_[b];
+  wb.records.clear();
+  wb.diagnostics = DemDiagnostics{};
+  for (std::size_t i = lo; i < hi; ++i) {
+    WallSum& o = wall_sums_[i];
+    o.force.setZero();
+    o.torque.setZero();
+    const double reach = contact_bodies_[i].bounding_radius;
+    // Most grains are near no wall: they leave here, before the pose and the scratch (a tenth of a
+    // dense bed's step went to the grains that touch none).
+    bool near_wall = false;
+    for (std::size_t w = 0; w < planes_.size() && !near_wall; ++w)
+      near_wall = planes_[w].active && (p.position[i] - planes_[w].point).dot(planes_[w].normal) <= reach;
+    for (std::size_t m = 0; m < meshes_.size() && !near_wall; ++m) near_wall = meshes_[m].active;
+    if (near_wall) wallContacts(i, reach, o, wb);
+  }
+}
+
+void DemSolver::collectWallBlocks(std::size_t block) {
+  const std::size_t blocks = (particles_.size() + block - 1) / block;
   std::vector<Record> records = std::move(spare_wall_records_);
   records.clear();
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -589,6 +603,13 @@ void DemSolver::wallForces() {
   }
   spare_wall_records_ = std::move(wall_records_);
   wall_records_ = std::move(records);
+}
+
+void DemSolver::wallForces() {
+  const std::size_t block = prepareWallBlocks();
+  parallelBlocks(0, particles_.size(), block,
+                 [&](std::size_t b, std::size_t lo, std::size_t hi) { wallBlock(b, lo, hi); });
+  collectWallBlocks(block);
 }
 
 [[gnu::always_inline]] inline bool DemSolver::grainFinite(std::size_t i) const {

@@ -39,11 +39,16 @@ struct ContactResult {
 // withLaws), where the compiler inlines them: the same arithmetic, so the same values to the bit.
 // Always inline: with the linear laws and rolling resistance GCC kept it out of line, a call per contact
 // (17% of a column collapse's samples).
+// This one takes h.tangential already turned onto the tangent plane of g.normal
+// (TangentialContactLaw::turnedOntoTangentPlane), as the DEM pair loop does in a pass of its own;
+// evaluateContact below turns it first.
 template <class Normal, class Tangential, class Rolling>
-[[gnu::always_inline]] inline ContactResult evaluateContact(const Normal& normal_law, const Tangential& tangential_law,
-                                                            const Rolling& rolling_law, const ContactGeometry& g,
-                                                            const BodyMotion& a, const BodyMotion& b,
-                                                            const PairProperties& p, double dt, ContactHistory& h) {
+[[gnu::always_inline]] inline ContactResult evaluateTurnedContact(const Normal& normal_law,
+                                                                  const Tangential& tangential_law,
+                                                                  const Rolling& rolling_law, const ContactGeometry& g,
+                                                                  const BodyMotion& a, const BodyMotion& b,
+                                                                  const PairProperties& p, double dt,
+                                                                  ContactHistory& h) {
   const Vec3& n = g.normal;
   const Vec3 ra = g.point - a.centre, rb = g.point - b.centre;
   const Vec3 v_rel = (a.velocity + a.angular_velocity.cross(ra)) - (b.velocity + b.angular_velocity.cross(rb));
@@ -62,6 +67,15 @@ template <class Normal, class Tangential, class Rolling>
   r.elastic_energy = normal.elastic_energy;
   h.normal = n;
   return r;
+}
+
+template <class Normal, class Tangential, class Rolling>
+[[gnu::always_inline]] inline ContactResult evaluateContact(const Normal& normal_law, const Tangential& tangential_law,
+                                                            const Rolling& rolling_law, const ContactGeometry& g,
+                                                            const BodyMotion& a, const BodyMotion& b,
+                                                            const PairProperties& p, double dt, ContactHistory& h) {
+  h.tangential = TangentialContactLaw::turnedOntoTangentPlane(h.tangential, g.normal);
+  return evaluateTurnedContact(normal_law, tangential_law, rolling_law, g, a, b, p, dt, h);
 }
 
 class ContactModel {

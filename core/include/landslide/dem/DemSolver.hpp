@@ -1,8 +1,9 @@
 #pragma once
 // The DEM time loop: velocity-Verlet for translation, angular momentum and unit quaternions for
 // rotation. One step is a short sequence of named parts:
-//   kickAndDrift (half kick, drift, skin test) -> pairForces -> wallForces
-//     -> sumForcesAndKick (pairs, walls, gravity; half kick; the guard's scan; energies) -> guard -> updateRest
+//   kickAndDrift (half kick, drift, skin test) -> pairForces
+//     -> wallForcesSumAndKick (walls; pairs, walls, gravity; half kick; the guard's scan; energies)
+//     -> guard -> updateRest
 // Pair forces are computed in parallel into per-pair slots, and each particle sums its own in parallel
 // in the order of the pairs, so a run is bitwise reproducible for a fixed thread count (and, in fact,
 // for any).
@@ -123,9 +124,8 @@ class DemSolver {
   bool grainFails(std::size_t i) const;  // NaN or Inf in its state, or outside the box
   // The passes of a step over the grains, each running several grain-level parts.
   void kickAndDrift();  // and the candidate list's skin test, into skin_exceeded_
-  std::size_t sumForcesAndKick();  // the first grain that fails, or the grain count
-  void contactForces();  // pairForces and wallForces
-  void computeForces();  // contactForces and the force sum (outside a step)
+  std::size_t wallForcesSumAndKick();  // the first grain that fails, or the grain count
+  void computeForces();  // pairs, walls and the force sum (outside a step)
   void pairForces();
   // The contact of a candidate pair that is not two spheres (cj: j's periodic image nearest to i;
   // warm_normal: last step's normal, or null).
@@ -138,6 +138,11 @@ class DemSolver {
   std::vector<Record> pairRecordsOfSlots() const;
   void requireRoomForWall() const;
   void wallForces();
+  // The wall pass in blocks of grains: the block size (and room for the blocks), one block's walls
+  // into wall_sums_ and its WallBlock, then the blocks' records and diagnostics into the solver's.
+  std::size_t prepareWallBlocks();
+  void wallBlock(std::size_t b, std::size_t lo, std::size_t hi);
+  void collectWallBlocks(std::size_t block);
   struct WallSum;
   struct WallBlock;
   void wallContacts(std::size_t i, double reach, WallSum& o, WallBlock& block) const;
