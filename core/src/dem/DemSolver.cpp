@@ -376,6 +376,7 @@ void DemSolver::pairForces() {
         std::size_t k;
         ContactGeometry g;
         Vec3 cj;  // j's periodic image nearest to i
+        double contact_radius = -1.0;  // the normal law's, where it has one (Hertz)
       };
       constexpr std::size_t kChunk = 32;
       std::array<Touching, kChunk> touching;
@@ -394,6 +395,7 @@ void DemSolver::pairForces() {
           if (!(sep.squaredNorm() < reach * reach)) continue;
           const Vec3 cj = p.position[i] + sep;
           ContactHistory& history = pair_history_[k];
+          __builtin_prefetch(&history);  // the spring pass reads it next
           if (!had) history = ContactHistory{};  // a new contact starts with no history
           // Spheres: the closed form, with no pose or shape to read.
           const std::optional<ContactGeometry> g =
@@ -403,10 +405,15 @@ void DemSolver::pairForces() {
           pair_touching_[k] = 1;
           touching[count++] = {k, *g, cj};
         }
-        // The springs turned onto the contacts' tangent planes in a pass of their own, ahead of the laws.
+        // The springs turned onto the contacts' tangent planes, and the contact radii, in a pass of their
+        // own ahead of the laws: its iterations are short and independent, where the laws' long chain
+        // waited on each division and square root in turn.
         for (std::size_t t = 0; t < count; ++t) {
-          Vec3& spring = pair_history_[touching[t].k].tangential;
-          spring = TangentialContactLaw::turnedOntoTangentPlane(spring, touching[t].g.normal);
+          Touching& c = touching[t];
+          Vec3& spring = pair_history_[c.k].tangential;
+          spring = TangentialContactLaw::turnedOntoTangentPlane(spring, c.g.normal);
+          if constexpr (requires { normal_law.contactRadius(0.0, 0.0); })
+            c.contact_radius = normal_law.contactRadius(c.g.overlap, pair_bodies_[c.k].effective_radius);
         }
         for (std::size_t t = 0; t < count; ++t) {
           const Touching& c = touching[t];
@@ -415,7 +422,7 @@ void DemSolver::pairForces() {
           const ContactResult r = evaluateTurnedContact(normal_law, tangential_law, rolling_law, c.g,
                                                   {p.position[i], p.velocity[i], p.angular_velocity[i]},
                                                   {c.cj, p.velocity[j], p.angular_velocity[j]}, pairProperties(k),
-                                                  dt_, pair_history_[k]);
+                                                  dt_, pair_history_[k], c.contact_radius);
           pair_force_[k] = {r.force_on_a, r.torque_on_a, r.torque_on_b};
           ++sum.pair_contacts;
           sum.max_overlap_ratio = std::max(sum.max_overlap_ratio, c.g.overlap / pair_bodies_[k].smaller_radius);

@@ -41,20 +41,26 @@ struct ContactResult {
 // (17% of a column collapse's samples).
 // This one takes h.tangential already turned onto the tangent plane of g.normal
 // (TangentialContactLaw::turnedOntoTangentPlane), as the DEM pair loop does in a pass of its own;
-// evaluateContact below turns it first.
+// evaluateContact below turns it first. A normal law with a contact radius (Hertz) may have it given,
+// contact_radius >= 0, from its contactRadius() (the pair loop's same pass); < 0: it takes it itself.
 template <class Normal, class Tangential, class Rolling>
 [[gnu::always_inline]] inline ContactResult evaluateTurnedContact(const Normal& normal_law,
                                                                   const Tangential& tangential_law,
                                                                   const Rolling& rolling_law, const ContactGeometry& g,
                                                                   const BodyMotion& a, const BodyMotion& b,
                                                                   const PairProperties& p, double dt,
-                                                                  ContactHistory& h) {
+                                                                  ContactHistory& h, double contact_radius = -1.0) {
   const Vec3& n = g.normal;
   const Vec3 ra = g.point - a.centre, rb = g.point - b.centre;
   const Vec3 v_rel = (a.velocity + a.angular_velocity.cross(ra)) - (b.velocity + b.angular_velocity.cross(rb));
   const double rate = v_rel.dot(n);  // > 0: approaching
   ContactResult r;
-  const NormalResponse normal = normal_law.respond(g.overlap, rate, p);
+  NormalResponse normal;
+  if constexpr (requires { normal_law.respondAt(g.overlap, rate, p, contact_radius); })
+    normal = contact_radius >= 0.0 ? normal_law.respondAt(g.overlap, rate, p, contact_radius)
+                                   : normal_law.respond(g.overlap, rate, p);
+  else
+    normal = normal_law.respond(g.overlap, rate, p);
   r.normal_force = normal.force;
   const double kn = normal.stiffness;
   const Vec3 vt = v_rel - rate * n;
