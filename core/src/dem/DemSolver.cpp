@@ -57,10 +57,9 @@ Quat rotationOver(const Vec3& w, double squared_speed, double dt) {
   return Quat(c, s * w.x(), s * w.y(), s * w.z());
 }
 
-// The block of the step's per-grain passes (kickAndDrift): one contiguous range per
-// thread, as parallelFor's static schedule gives, so each part is one long loop (blocks of 64 grains, for
-// the parts to find the block in cache, were 2% slower on the dense bed: the loops' overhead). No grain's
-// result depends on the blocks.
+// The block of kickAndDrift's pass: one contiguous range per thread, as parallelFor's static schedule
+// gives, so each part is one long loop (blocks of 64 grains, for the parts to find the block in cache,
+// were 2% slower on the dense bed). No grain's result depends on the blocks.
 std::size_t grainBlock(std::size_t n) {
   const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   return std::max<std::size_t>(64, (n + threads - 1) / threads);
@@ -297,11 +296,12 @@ void DemSolver::step() {
 }
 
 // The grain-level parts of a step touch grain i alone, so one parallel region runs several of them, each
-// part over the thread's grains in its own loop: two regions where the kicks, the drift, the skin test,
-// the force sum, the guard and the kinetic energy took seven, each with its fork and join (a step of a
-// 1,000-grain bed on 2 threads is about 60 us). Each loop's iterations stay short and independent, as in
-// separate passes (one body running all the parts on a grain was 2% slower on the dense bed). Each grain
-// sees the same arithmetic in the same order: the run is bitwise that of the separate passes.
+// part over the thread's grains (or the walls' block) in its own loop: two regions where the kicks, the
+// drift, the skin test, the walls, the force sum, the guard and the kinetic energy took eight, each with
+// its fork and join (a step of a 1,000-grain bed on 2 threads is about 60 us; the default column collapse
+// 1.14x faster on 1 thread, 1.36x on 2). Each loop's iterations stay short and independent, as in
+// separate passes (one body running all the parts on a grain was 2-5% slower on the dense bed). Each
+// grain sees the same arithmetic in the same order: the run is bitwise that of the separate passes.
 void DemSolver::kickAndDrift() {
   const std::size_t n = particles_.size();
   const bool testable = pairs_built_at_.size() == n;
