@@ -83,12 +83,15 @@ TEST(LinearTangentialLaw, StiffnessIsTheRatioOfTheNormalOne) {
 TEST(MindlinTangentialLaw, TheSpringTurnsWithTheContactPlaneAtItsLength) {
   // A sticking contact whose normal turned by 10 degrees about y: the stored displacement is taken into
   // the new tangent plane at its old length (Cundall-Strack's objective rotation), not shortened by the
-  // projection, and the force is the spring's on that turned displacement.
+  // projection, and the force is the spring's on that turned displacement. The turn is the laws' shared
+  // step ahead of force() (the DEM pair loop takes it in a pass of its own, evaluateContact before the
+  // laws).
   const auto law = makeTangentialContactLaw("mindlin", undamped());
   const PairProperties p = glassBeads();
   const double overlap = 1e-5, fn = 1e6, angle = 10.0 * M_PI / 180.0;
   Vec3 spring(2e-9, 0.0, 0.0);
   const Vec3 n(std::sin(angle), 0.0, std::cos(angle));
+  spring = TangentialContactLaw::turnedOntoTangentPlane(spring, n);
   const Vec3 f = law->force(Vec3::Zero(), n, normal(fn), overlap, p, 1e-6, spring);
   EXPECT_NEAR(spring.norm(), 2e-9, 1e-23);
   EXPECT_NEAR(spring.dot(n), 0.0, 1e-24);
