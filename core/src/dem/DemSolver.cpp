@@ -158,7 +158,6 @@ DemParticles& DemSolver::mutableParticles() {
   slots_hold_history_ = false;
   wall_records_.clear();
   pairs_built_at_.clear();
-  skin_exceeded_.reset();
   return particles_;
 }
 
@@ -172,12 +171,9 @@ void DemSolver::scaleMotion(double factor) {
   rest_since_ = -1.0;
 }
 
-void DemSolver::updateCandidatePairs() {
+void DemSolver::updateCandidatePairs(bool moved_beyond_skin) {
   const auto& x = particles_.position;
-  // The step's drift tested the skin as it moved the grains; any other caller tests it here.
-  const std::optional<bool> tested = std::exchange(skin_exceeded_, std::nullopt);
-  if (slots_hold_history_ && !(tested ? *tested : domain_.anyMovedFurtherThan(x, pairs_built_at_, 0.5 * pairs_skin_)))
-    return;
+  if (slots_hold_history_ && !moved_beyond_skin) return;
   if (slots_hold_history_) pair_records_ = pairRecordsOfSlots();
   pairs_skin_ = settings_.neighbour_skin * particles_.maxBoundingRadius();
   broad_phase_.candidatePairs(particles_, domain_, pairs_, pairs_skin_);
@@ -261,9 +257,9 @@ const ContactHistory* DemSolver::findHistory(const std::vector<Record>& records,
 
 void DemSolver::step() {
   if (!forces_valid_) computeForces();
-  kickAndDrift();
+  const bool moved_beyond_skin = kickAndDrift();
   diagnostics_ = DemDiagnostics{};
-  pairForces();
+  pairForces(moved_beyond_skin);
   const std::size_t failing = wallForcesSumAndKick();
   forces_valid_ = true;
   time_ += dt_;
@@ -302,7 +298,7 @@ void DemSolver::step() {
 // 1.14x faster on 1 thread, 1.36x on 2). Each loop's iterations stay short and independent, as in
 // separate passes (one body running all the parts on a grain was 2-5% slower on the dense bed). Each
 // grain sees the same arithmetic in the same order: the run is bitwise that of the separate passes.
-void DemSolver::kickAndDrift() {
+bool DemSolver::kickAndDrift() {
   const std::size_t n = particles_.size();
   const bool testable = pairs_built_at_.size() == n;
   const double limit = 0.5 * pairs_skin_, squared_limit = limit * limit;
@@ -314,7 +310,7 @@ void DemSolver::kickAndDrift() {
         if (domain_.movedFurtherThan(particles_.position[i], pairs_built_at_[i], squared_limit)) return i;
     return hi;
   });
-  skin_exceeded_ = testable ? std::optional<bool>(moved < n) : std::nullopt;
+  return !testable || moved < n;  // as Domain::anyMovedFurtherThan: no list of this size, a new one
 }
 
 std::size_t DemSolver::wallForcesSumAndKick() {
@@ -337,7 +333,7 @@ std::size_t DemSolver::wallForcesSumAndKick() {
 
 void DemSolver::computeForces() {
   diagnostics_ = DemDiagnostics{};
-  pairForces();
+  pairForces(domain_.anyMovedFurtherThan(particles_.position, pairs_built_at_, 0.5 * pairs_skin_));
   wallForces();
   parallelFor(0, particles_.size(), [&](std::size_t i) { sumGrainForces(i); });
   forces_valid_ = true;
@@ -355,8 +351,8 @@ std::optional<ContactGeometry> DemSolver::generalContact(std::size_t i, std::siz
   return bodyContact(a, b, warm_normal);
 }
 
-void DemSolver::pairForces() {
-  updateCandidatePairs();
+void DemSolver::pairForces(bool moved_beyond_skin) {
+  updateCandidatePairs(moved_beyond_skin);
   const auto& p = particles_;
   // Blocks of pairs, each with its own diagnostics summed in pair order: the totals do not depend on
   // the thread count (the block size depends only on the pair count), and no per-pair diagnostics are
@@ -725,7 +721,6 @@ void DemSolver::restore(const DemState& s) {
   DemParticles p = particlesOf(s);  // throws before anything of this solver changes
   particles_ = std::move(p);
   pairs_built_at_.clear();
-  skin_exceeded_.reset();
   pair_records_ = s.pair_contacts;
   slots_hold_history_ = false;
   wall_records_ = s.wall_contacts;

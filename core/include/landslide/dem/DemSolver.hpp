@@ -123,10 +123,10 @@ class DemSolver {
   bool grainFinite(std::size_t i) const;
   bool grainFails(std::size_t i) const;  // NaN or Inf in its state, or outside the box
   // The passes of a step over the grains, each running several grain-level parts.
-  void kickAndDrift();  // and the candidate list's skin test, into skin_exceeded_
+  bool kickAndDrift();  // and the candidate list's skin test: whether a grain moved past half the skin
   std::size_t wallForcesSumAndKick();  // the first grain that fails, or the grain count
   void computeForces();  // pairs, walls and the force sum (outside a step)
-  void pairForces();
+  void pairForces(bool moved_beyond_skin);
   // The contact of a candidate pair that is not two spheres (cj: j's periodic image nearest to i;
   // warm_normal: last step's normal, or null).
   std::optional<ContactGeometry> generalContact(std::size_t i, std::size_t j, const Vec3& cj,
@@ -134,7 +134,8 @@ class DemSolver {
   // After a rebuild of the candidate pairs: their histories from the records, and each particle's pairs.
   void adoptPairHistories();
   void buildIncidence();
-  void updateCandidatePairs();
+  // Rebuilt where the slots hold no histories yet or a grain moved past half the skin since the last one.
+  void updateCandidatePairs(bool moved_beyond_skin);
   std::vector<Record> pairRecordsOfSlots() const;
   void requireRoomForWall() const;
   void wallForces();
@@ -208,9 +209,6 @@ class DemSolver {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
   mutable std::vector<double> kinetic_scratch_;  // kineticEnergy()'s per-grain terms
   std::vector<Vec3> pairs_built_at_;  // positions when pairs_ was built; empty: stale
-  // The drift's skin test (some grain moved further than half the skin since pairs_ was built), taken by
-  // the next updateCandidatePairs; empty: not tested.
-  std::optional<bool> skin_exceeded_;
   double pairs_skin_ = 0.0;
   std::uint64_t pair_rebuilds_ = 0;
   double time_ = 0.0, dt_ = 0.0;
